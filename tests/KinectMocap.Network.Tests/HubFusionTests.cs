@@ -97,7 +97,6 @@ namespace KinectMocap.Network.Tests
             var decoded = new BodyFrame(JointSets.KinectV2);
             int compared = 0, bothContributed = 0;
             double worst = 0;
-            int framesOff = 0;
             for (int i = 0; i < fused.Count; i++)
             {
                 Assert.That(converter.TryDecodeFused(fused[i], decoded, out _, out string detail), Is.True, detail);
@@ -110,11 +109,6 @@ namespace KinectMocap.Network.Tests
                 for (int b = 0; b < want.BodyCount; b++)
                     for (int j = 0; j < JointSets.KinectV2.Count; j++)
                         frameWorst = Math.Max(frameWorst, Vector3.Distance(decoded.Bodies[b].Positions[j], want.Bodies[b].Positions[j]));
-                if (frameWorst > 0.005)
-                {
-                    framesOff++;
-                    TestContext.WriteLine($"frame {i}: {frameWorst * 1000:0.0} mm from offline");
-                }
                 worst = Math.Max(worst, frameWorst);
                 if (fused[i].Contributors == 3u)
                     bothContributed++;
@@ -122,11 +116,9 @@ namespace KinectMocap.Network.Tests
             }
             TestContext.WriteLine($"{compared} fused frames, worst joint difference to offline {worst * 1000:0.00} mm, both sensors in {bothContributed}");
             Assert.That(offline.Recording.Frames.Count, Is.GreaterThanOrEqualTo(expected));
-            // KNOWN GAP (see the hub section of network.md): most frames match within 1.3 mm (the wire's 0.5 mm
-            // steps), but each run has some frames 6-35 mm off, 1 to 8 of 91 in ten runs on a loaded 2-core machine,
-            // varying from run to run; the cause is not found yet (not the release wait, not rounding of the coverage
-            // check). Asserted with head room so CI does not flicker: at least four frames in five match.
-            Assert.That(framesOff, Is.LessThanOrEqualTo(fused.Count / 5), $"{framesOff} frames beyond 5 mm, worst {worst * 1000:0.0} mm");
+            // The fused stream carries positions in 0.5 mm steps, so a joint is at most half a step per axis
+            // (0.43 mm in all) from the offline result; anything more is a real difference in what was fused.
+            Assert.That(worst, Is.LessThanOrEqualTo(0.00045), $"worst joint {worst * 1000:0.00} mm from offline fusion");
             Assert.That(bothContributed, Is.GreaterThan(compared / 2), "the back sensor is fused, not ignored");
         }
 

@@ -9,7 +9,8 @@ namespace KinectMocap
     /// (<see cref="FrameInterpolator"/>; for Kinect v2 the far frame first takes the near frame's left/right
     /// labelling, so the SDK's relabelling at side-on is not blended), which also absorbs the up to half a frame by which two unsynchronised
     /// Kinect v2 sensors capture apart; across a longer gap, or more than half a nominal frame before the first
-    /// frame or after the last, the sensor has nothing to say. Sequential instants cost O(1) (a cursor); any
+    /// frame or after the last, the sensor has nothing to say. An instant within <see cref="SnapTicks"/> of a
+    /// frame reads that frame as recorded. Sequential instants cost O(1) (a cursor); any
     /// instant works. Allocation-free once the output frame has room for the bodies; not thread-safe.</summary>
     public sealed class AlignedStream
     {
@@ -37,6 +38,16 @@ namespace KinectMocap
         /// <summary>Longest gap between two frames (sensor ticks) that is interpolated across; default 4.5 frames.</summary>
         public long MaxGapTicks { get; set; }
 
+        /// <summary>How close to a frame (sensor ticks) an instant reads that frame unchanged instead of a blend with
+        /// its neighbour; default 0.1 ms (under 0.5 mm of travel at 5 m/s). A blend takes each joint's weaker
+        /// tracking state, so without the snap a frame read at its own timestamp would borrow its neighbour's
+        /// state — and the result would depend on whether the next frame exists yet: the hub fuses a reference
+        /// frame as soon as it arrives, offline fusion with the whole recording at hand.</summary>
+        public long SnapTicks { get; set; } = DefaultSnapTicks;
+
+        /// <summary>0.1 ms.</summary>
+        public const long DefaultSnapTicks = 1_000;
+
         /// <summary>Reference time of the first and last frame (ticks); 0 for an empty recording.</summary>
         public long FirstReferenceTicks => _recording.Frames.Count == 0 ? 0 : (long)Math.Round(Clock.ToReference(_recording.Frames[0].Timestamp));
 
@@ -59,6 +70,10 @@ namespace KinectMocap
             int i = Locate(s);
             var a = frames[i];
             var b = frames[i + 1];
+            if (s - a.Timestamp <= SnapTicks)
+                return Nearest(a, s, referenceTicks, output);
+            if (b.Timestamp - s <= SnapTicks)
+                return Nearest(b, s, referenceTicks, output);
             long gap = b.Timestamp - a.Timestamp;
             if (gap > MaxGapTicks)
             {

@@ -68,5 +68,40 @@ namespace KinectMocap.Tests
             Assert.That(stream.TrySample(100_000_000, output), Is.True);
             Assert.That(output.Bodies[0].Positions[0].X, Is.EqualTo(10.01f).Within(1e-4f));
         }
+
+        [Test]
+        public void AnInstantOnAFrame_ReadsThatFrame_NotTheWeakerStateOfItsNeighbour()
+        {
+            var recording = Moving(0, 10);
+            // Frame 4's hand is only inferred; frame 3 is tracked throughout.
+            recording.Frames[4].Bodies[0].States[7] = JointTrackingState.Inferred;
+            var stream = new AlignedStream(recording, ClockModel.Identity);
+            var output = new BodyFrame();
+            foreach (long off in new long[] { 0, 2, -2, AlignedStream.DefaultSnapTicks })
+            {
+                Assert.That(stream.TrySample(3 * Frame + off, output), Is.True);
+                Assert.That(output.Bodies[0].States[7], Is.EqualTo(JointTrackingState.Tracked), $"frame 3 {off:+0;-0;0} ticks");
+                Assert.That(output.Bodies[0].Positions[7].X, Is.EqualTo(3 * Frame / 1e7f).Within(1e-6f));
+                Assert.That(output.Timestamp, Is.EqualTo(3 * Frame + off));
+            }
+            // Between frames the blend takes the weaker state, and a frame a snap before frame 4 reads frame 4.
+            Assert.That(stream.TrySample(3 * Frame + Frame / 3, output), Is.True);
+            Assert.That(output.Bodies[0].States[7], Is.EqualTo(JointTrackingState.Inferred));
+            Assert.That(output.Bodies[0].Positions[7].X, Is.EqualTo((3 * Frame + Frame / 3) / 1e7f).Within(1e-5f));
+            Assert.That(stream.TrySample(4 * Frame - 10, output), Is.True);
+            Assert.That(output.Bodies[0].States[7], Is.EqualTo(JointTrackingState.Inferred));
+            Assert.That(output.Bodies[0].Positions[7].X, Is.EqualTo(4 * Frame / 1e7f).Within(1e-6f));
+            // The same instant read with the next frame not yet recorded (as the hub reads a reference frame that
+            // just arrived) and with it (offline) gives the same frame.
+            var partial = Moving(0, 4);
+            var early = new BodyFrame();
+            Assert.That(new AlignedStream(partial, ClockModel.Identity).TrySample(3 * Frame, early), Is.True);
+            Assert.That(stream.TrySample(3 * Frame, output), Is.True);
+            for (int j = 0; j < 25; j++)
+            {
+                Assert.That(output.Bodies[0].States[j], Is.EqualTo(early.Bodies[0].States[j]));
+                Assert.That(output.Bodies[0].Positions[j], Is.EqualTo(early.Bodies[0].Positions[j]));
+            }
+        }
     }
 }
