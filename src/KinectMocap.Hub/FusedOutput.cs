@@ -1,4 +1,6 @@
 // Where a fuser writes a fused frame: the frame (bodies with confidences) and which sensors made each joint.
+using System;
+
 namespace KinectMocap.Hub
 {
     internal sealed class FusedOutput
@@ -11,5 +13,21 @@ namespace KinectMocap.Hub
 
         /// <summary>Bit s set when sensor s contributed to any joint.</summary>
         public uint Contributors { get; set; }
+
+        /// <summary>One sensor's frame unchanged, every joint it sees credited to it alone.</summary>
+        public void SetFromOneSensor(BodyFrame frame, int sensorId)
+        {
+            Frame.CopyFrom(frame);
+            uint bit = 1u << sensorId;
+            Array.Clear(JointContributors, 0, JointContributors.Length);
+            int joints = frame.JointSet.Count;
+            for (int b = 0; b < frame.BodyCount; b++)
+            {
+                var states = frame.Bodies[b].States;
+                for (int j = 0; j < joints; j++)
+                    JointContributors[b * Body.MaxJoints + j] = states[j] != JointTrackingState.NotTracked ? bit : 0;
+            }
+            Contributors = bit;
+        }
     }
 }

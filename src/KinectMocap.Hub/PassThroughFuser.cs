@@ -36,18 +36,7 @@ namespace KinectMocap.Hub
             if (!_hasPending)
                 return false;
             _hasPending = false;
-            var frame = _pending;
-            output.Frame.CopyFrom(frame);
-            uint bit = 1u << ReferenceSensor;
-            Array.Clear(output.JointContributors, 0, output.JointContributors.Length);
-            int joints = frame.JointSet.Count;
-            for (int b = 0; b < frame.BodyCount; b++)
-            {
-                var states = frame.Bodies[b].States;
-                for (int j = 0; j < joints; j++)
-                    output.JointContributors[b * Body.MaxJoints + j] = states[j] != JointTrackingState.NotTracked ? bit : 0;
-            }
-            output.Contributors = bit;
+            output.SetFromOneSensor(_pending, ReferenceSensor);
             return true;
         }
 
