@@ -17,6 +17,9 @@ namespace KinectMocap
         /// (identity unless unmapped joints sit between them; for the hips, the parent chain's rest rotation).</summary>
         public Quaternion Chain = Quaternion.Identity;
 
+        /// <summary>Chain is exactly identity (no unmapped joints in between), so the frame is the parent's world rotation.</summary>
+        public bool ChainIsIdentity;
+
         /// <summary>Rest position of this bone's origin in the mapped parent's frame.</summary>
         public Vector3 OffsetInParent;
 
@@ -30,6 +33,9 @@ namespace KinectMocap
         public Vector3 EndRest;
         public Vector3 EndLocal;
         public float EndLength;
+
+        /// <summary>EndLocal normalised (zero for bones without a segment): the forearm's twist axis.</summary>
+        public Vector3 EndAxisLocal;
 
         /// <summary>Rest vector from the Start joint to the bone's origin, in the transform parent's frame
         /// (zero where the segment starts at the bone itself).</summary>

@@ -23,6 +23,12 @@ namespace KinectMocap
         private readonly HumanBone[] _solvedBones;
         private readonly int[] _index = new int[HumanBones.Count];
         private readonly Body _work = new Body();
+
+        // The frame being solved: its positions (the caller's, or the mirrored copy's), its joint
+        // states with non-finite joints and untracked bodies made NotTracked, its confidences.
+        private readonly JointTrackingState[] _st = new JointTrackingState[Body.MaxJoints];
+        private Vector3[] _p;
+        private float[] _confidences;
         private readonly KinectV2JointModel _model;
         private readonly float _avatarLegLength;
         private readonly Vector3 _restHips;
@@ -42,6 +48,8 @@ namespace KinectMocap
 
         public RetargetSolver(AvatarDefinition avatar, RetargetOptions? options = null)
         {
+            _p = _work.Positions;
+            _confidences = _work.Confidences;
             _model = new KinectV2JointModel(avatar);
             _options = (options ?? new RetargetOptions()).Sanitized();
             Avatar = avatar;
@@ -69,6 +77,8 @@ namespace KinectMocap
                 var footPair = Quaternion.Identity;
                 rb.HasFootPair = rb.HasFootFallback && Rotations.TryFromFrame(rb.EndRest, rb.FootRest, out footPair);
                 rb.FootPairToWorld = Quaternion.Conjugate(footPair) * rb.RestWorld;
+                rb.ChainIsIdentity = rb.Parent >= 0 && rb.Chain == Quaternion.Identity;
+                rb.EndAxisLocal = rb.EndLength > 0f ? Vector3.Normalize(rb.EndLocal) : Vector3.Zero;
             }
             // A forearm takes its hand's twist when the hand hangs directly from it.
             for (int i = 0; i < _bones.Length; i++)
@@ -158,40 +168,37 @@ namespace KinectMocap
             _lastTimestamp = timestamp;
             _hasTimestamp = true;
 
-            var w = _work;
-            w.CopyFrom(body);
-            var st = w.States;
-            var p = w.Positions;
-            for (int k = 0; k < 25; k++)
-                if (!Rotations.IsFinite(p[k]))
-                    st[k] = JointTrackingState.NotTracked;
-            if (!body.IsTracked)
-                for (int k = 0; k < 25; k++)
-                    st[k] = JointTrackingState.NotTracked;
+            // The caller's positions are read in place; only a mirrored body needs a copy.
+            var source = body;
             if (_options.Mirror)
-                KinectV2Sides.Mirror(w);
-
-            MeasureLegs(w);
-
-            for (int i = 0; i < _bones.Length; i++)
-                SolveBone(_bones[i], w, dt);
-
-            bool valid = Has(w, KinectV2Joint.SpineBase);
-            var hips = valid ? RootPosition(w) : _lastHips;
-            PlaceBones(hips);
-            if (valid && _options.Grounding)
             {
-                float shift = GroundingShift(w);
-                if (shift != 0f)
-                {
-                    // Every bone hangs from the hips, so moving the hips moves them all alike.
-                    hips.Y += shift;
-                    for (int i = 0; i < _bones.Length; i++)
-                        _bones[i].Position.Y += shift;
-                }
+                _work.CopyFrom(body);
+                KinectV2Sides.Mirror(_work);
+                source = _work;
             }
+            var p = source.Positions;
+            var sourceStates = source.States;
+            var st = _st;
+            bool tracked = body.IsTracked;
+            for (int k = 0; k < 25; k++)
+                st[k] = tracked && Rotations.IsFinite(p[k]) ? sourceStates[k] : JointTrackingState.NotTracked;
+            _p = p;
+            _confidences = source.Confidences;
+
+            MeasureLegs();
+
+            // The root position needs only the joints and the leg scale, so every bone is placed as it is solved.
+            bool valid = Has(KinectV2Joint.SpineBase);
+            var hips = valid ? RootPosition() : _lastHips;
+            var bones = _bones;
+            for (int i = 0; i < bones.Length; i++)
+                SolveBone(bones[i], dt, hips);
+
+            float shift = valid && _options.Grounding ? GroundingShift() : 0f;
+            // Every bone hangs from the hips, so moving the hips moves them all alike.
+            hips.Y += shift;
             _lastHips = hips;
-            Write(pose, w, valid);
+            Write(pose, valid, shift);
             return valid;
         }
 
@@ -215,14 +222,26 @@ namespace KinectMocap
             }
         }
 
-        private void SolveBone(RetargetBone b, Body w, float dt)
+        private void SolveBone(RetargetBone b, float dt, Vector3 hips)
         {
-            var parentWorld = b.Parent >= 0 ? _bones[b.Parent].World : Quaternion.Identity;
-            var frame = parentWorld * b.Chain;
+            Quaternion frame;
+            if (b.Parent >= 0)
+            {
+                var parent = _bones[b.Parent];
+                var parentWorld = parent.World;
+                frame = b.ChainIsIdentity ? parentWorld : parentWorld * b.Chain;
+                b.Position = parent.Position + Vector3.Transform(b.OffsetInParent, parentWorld);
+            }
+            else
+            {
+                frame = b.Chain;
+                b.Position = hips;
+            }
+            var avatar = Avatar;
+            bool driven = b.Mode != BoneSolveMode.Rest && avatar.IsTracked(b.Bone);
             bool ok = false;
             Quaternion world = default;
-
-            if (b.Mode != BoneSolveMode.Rest && Avatar.IsTracked(b.Bone))
+            if (driven)
             {
                 if (b.HasPendingHand)
                 {
@@ -230,10 +249,11 @@ namespace KinectMocap
                     ok = true;
                 }
                 else
-                    ok = TrySolve(b, w, frame, out world);
+                    ok = TrySolve(b, frame, out world);
             }
             b.HasPendingHand = false;
 
+            var axis = avatar.GetAxisOverride(b.Bone);
             Quaternion local;
             if (ok)
             {
@@ -243,8 +263,16 @@ namespace KinectMocap
                 b.LostSeconds = 0f;
                 b.LastWorld = world;
                 b.HasLast = true;
+                if (axis.IsNone)
+                {
+                    // frame * conj(frame) * world is world: take it as solved, so the children's frames
+                    // wait on one product less; the local rotation is then off the parent-to-child critical path.
+                    b.Local = local;
+                    b.World = Quaternion.Normalize(world);
+                    return;
+                }
             }
-            else if (b.Mode != BoneSolveMode.Rest && Avatar.IsTracked(b.Bone) && b.HasGood)
+            else if (driven && b.HasGood)
             {
                 // Lost: hold the last good rotation, then ease back to the base pose.
                 b.LostSeconds += dt;
@@ -261,24 +289,21 @@ namespace KinectMocap
             else
                 local = b.BaseLocal;
 
-            var axis = Avatar.GetAxisOverride(b.Bone);
             if (!axis.IsNone)
                 local *= axis.ToQuaternion();
             b.Local = local;
-            // frame * conj(frame) * world is world: take it as solved, so the children's frames wait
-            // on one product less; the local rotation is then off the parent-to-child critical path.
-            b.World = ok && axis.IsNone ? Quaternion.Normalize(world) : Quaternion.Normalize(frame * local);
+            b.World = Quaternion.Normalize(frame * local);
         }
 
-        private bool TrySolve(RetargetBone b, Body w, Quaternion frame, out Quaternion world)
+        private bool TrySolve(RetargetBone b, Quaternion frame, out Quaternion world)
         {
             world = default;
-            var p = w.Positions;
+            var p = _p;
             switch (b.Mode)
             {
                 case BoneSolveMode.Hips:
                 {
-                    if (!Has(w, KinectV2Joint.HipLeft) || !Has(w, KinectV2Joint.HipRight) || !Has(w, b.End) || !Has(w, KinectV2Joint.SpineBase))
+                    if (!Has(KinectV2Joint.HipLeft) || !Has(KinectV2Joint.HipRight) || !Has(b.End) || !Has(KinectV2Joint.SpineBase))
                         return false;
                     var hipLine = p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight];
                     var up = p[(int)b.End] - p[(int)KinectV2Joint.SpineBase];
@@ -289,9 +314,9 @@ namespace KinectMocap
                 }
                 case BoneSolveMode.AimWithSecondary:
                 {
-                    if (!TryAim(b, w, frame, out var u))
+                    if (!TryAim(b, frame, out var u))
                         return false;
-                    if (b.HasPair && TrySecondary(b, w, out var s) && Rotations.TryFromFrame(u, s, out var target))
+                    if (b.HasPair && TrySecondary(b, out var s) && Rotations.TryFromFrame(u, s, out var target))
                         world = target * b.PairToWorld;
                     else
                         world = MinimalSwing(b, frame, u);
@@ -299,21 +324,21 @@ namespace KinectMocap
                 }
                 case BoneSolveMode.AimWithBend:
                 {
-                    if (!TryAim(b, w, frame, out var u))
+                    if (!TryAim(b, frame, out var u))
                         return false;
                     float weight = 0f;
                     Quaternion bent = default;
-                    if (Has(w, b.BendEnd))
+                    if (Has(b.BendEnd))
                     {
                         var next = p[(int)b.BendEnd] - p[(int)b.End];
-                        // u is unit: the bend exceeds an angle a where u.next < cos(a) |next|; the
-                        // angle itself is needed only inside the 3..10 degree blend.
-                        float c = Vector3.Dot(u, next), ln = next.LengthSquared();
-                        bool beyondStraight = ln > Rotations.MinLengthSquared && (c <= 0f || c * c < CosStraightSquared * ln);
+                        // The bend exceeds an angle a where u.next < cos(a) |u| |next|; the angle itself
+                        // is needed only inside the 3..10 degree blend.
+                        float c = Vector3.Dot(u, next), ln = next.LengthSquared(), lun = ln * u.LengthSquared();
+                        bool beyondStraight = ln > Rotations.MinLengthSquared && (c <= 0f || c * c < CosStraightSquared * lun);
                         if (beyondStraight && b.HasPair && Rotations.TryFromFrame(u, next, out var bd))
                         {
                             bent = bd * b.PairToWorld;
-                            if (c <= 0f || c * c < CosBentSquared * ln)
+                            if (c <= 0f || c * c < CosBentSquared * lun)
                                 weight = 1f;
                             else
                             {
@@ -330,7 +355,7 @@ namespace KinectMocap
                     }
                     // Fallback when the limb is straight: legs take the foot's direction, arms carry over.
                     Quaternion fallback;
-                    if (b.HasFootPair && TryFootSecondary(b, w, out var foot) && Rotations.TryFromFrame(u, foot, out var fd))
+                    if (b.HasFootPair && TryFootSecondary(b, out var foot) && Rotations.TryFromFrame(u, foot, out var fd))
                         fallback = fd * b.FootPairToWorld;
                     else if (b.HasLast)
                         fallback = Rotations.FromTo(Vector3.Transform(b.EndLocal, b.LastWorld), u) * b.LastWorld;
@@ -342,18 +367,18 @@ namespace KinectMocap
                 }
                 case BoneSolveMode.MinimalSwing:
                 {
-                    if (!TryAim(b, w, frame, out var u))
+                    if (!TryAim(b, frame, out var u))
                         return false;
                     world = MinimalSwing(b, frame, u);
                     if (b.TwistFromHand >= 0)
-                        world = TakeHandTwist(b, _bones[b.TwistFromHand], w, world);
+                        world = TakeHandTwist(b, _bones[b.TwistFromHand], world);
                     return true;
                 }
                 case BoneSolveMode.Hand:
                 {
-                    if (!TryAim(b, w, frame, out var u))
+                    if (!TryAim(b, frame, out var u))
                         return false;
-                    if (TryHandFrame(b, w, u, out var hand))
+                    if (TryHandFrame(b, u, out var hand))
                         world = hand;
                     else
                         world = MinimalSwing(b, frame, u);
@@ -364,25 +389,26 @@ namespace KinectMocap
             }
         }
 
-        /// <summary>The world direction the bone's End point must take from the bone's origin so the
-        /// avatar's Start-to-End vector is parallel to the tracked one. Where the segment starts at an
-        /// ancestor's point (spine, clavicles), the ancestor's part of the vector is already fixed and
-        /// only the bone's part can turn: solve |a + L u| along d for the unit u.</summary>
-        private bool TryAim(RetargetBone b, Body w, Quaternion frame, out Vector3 u)
+        /// <summary>The world direction (not unit length: every use is scale-free) the bone's End point
+        /// must take from the bone's origin so the avatar's Start-to-End vector is parallel to the
+        /// tracked one. Where the segment starts at an ancestor's point (spine, clavicles), the
+        /// ancestor's part of the vector is already fixed and only the bone's part can turn: solve
+        /// |a + L u| along d for the unit u.</summary>
+        private bool TryAim(RetargetBone b, Quaternion frame, out Vector3 u)
         {
             u = default;
-            if (!Has(w, b.Start) || !Has(w, b.End))
+            if (!Has(b.Start) || !Has(b.End))
                 return false;
-            var d = w.Positions[(int)b.End] - w.Positions[(int)b.Start];
+            var d = _p[(int)b.End] - _p[(int)b.Start];
             float ld = d.LengthSquared();
             if (!(ld > Rotations.MinLengthSquared))
                 return false;
-            d /= MathF.Sqrt(ld);
             if (!b.HasStartOffset)
             {
                 u = d;
                 return true;
             }
+            d /= MathF.Sqrt(ld);
             var a = Vector3.Transform(b.StartToOriginLocal, frame);
             float da = Vector3.Dot(d, a);
             float disc = da * da - a.LengthSquared() + b.EndLength * b.EndLength;
@@ -392,8 +418,7 @@ namespace KinectMocap
                 return true;
             }
             var v = d * (da + MathF.Sqrt(disc)) - a;
-            float lv = v.LengthSquared();
-            u = lv > Rotations.MinLengthSquared ? v / MathF.Sqrt(lv) : d;
+            u = v.LengthSquared() > Rotations.MinLengthSquared ? v : d;
             return true;
         }
 
@@ -403,11 +428,11 @@ namespace KinectMocap
             return Rotations.FromTo(Vector3.Transform(b.EndLocal, carried), u) * carried;
         }
 
-        private bool TrySecondary(RetargetBone b, Body w, out Vector3 s)
+        private bool TrySecondary(RetargetBone b, out Vector3 s)
         {
             s = default;
-            var p = w.Positions;
-            if (!Has(w, KinectV2Joint.ShoulderLeft) || !Has(w, KinectV2Joint.ShoulderRight))
+            var p = _p;
+            if (!Has(KinectV2Joint.ShoulderLeft) || !Has(KinectV2Joint.ShoulderRight))
                 return false;
             var shoulders = p[(int)KinectV2Joint.ShoulderLeft] - p[(int)KinectV2Joint.ShoulderRight];
             if (b.Bone == HumanBone.Chest)
@@ -416,7 +441,7 @@ namespace KinectMocap
                 return true;
             }
             // Spine: half way between the hip line and the shoulder line.
-            if (!Has(w, KinectV2Joint.HipLeft) || !Has(w, KinectV2Joint.HipRight))
+            if (!Has(KinectV2Joint.HipLeft) || !Has(KinectV2Joint.HipRight))
                 return false;
             var hips = p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight];
             float lh = hips.Length(), ls = shoulders.Length();
@@ -426,24 +451,24 @@ namespace KinectMocap
             return true;
         }
 
-        private static bool TryFootSecondary(RetargetBone b, Body w, out Vector3 foot)
+        private bool TryFootSecondary(RetargetBone b, out Vector3 foot)
         {
             bool left = b.Bone == HumanBone.LeftUpperLeg;
             var ankle = left ? KinectV2Joint.AnkleLeft : KinectV2Joint.AnkleRight;
             var toe = left ? KinectV2Joint.FootLeft : KinectV2Joint.FootRight;
-            foot = w.Positions[(int)toe] - w.Positions[(int)ankle];
-            return Has(w, ankle) && Has(w, toe);
+            foot = _p[(int)toe] - _p[(int)ankle];
+            return Has(ankle) && Has(toe);
         }
 
         /// <summary>The hand's full world rotation from wrist-to-hand and wrist-to-thumb.</summary>
-        private static bool TryHandFrame(RetargetBone hand, Body w, Vector3 u, out Quaternion world)
+        private bool TryHandFrame(RetargetBone hand, Vector3 u, out Quaternion world)
         {
             world = default;
             bool left = hand.Bone == HumanBone.LeftHand;
             var thumb = left ? KinectV2Joint.ThumbLeft : KinectV2Joint.ThumbRight;
-            if (!Has(w, thumb))
+            if (!Has(thumb))
                 return false;
-            var s = w.Positions[(int)thumb] - w.Positions[(int)hand.Start];
+            var s = _p[(int)thumb] - _p[(int)hand.Start];
             if (!hand.HasPair || !Rotations.TryFromFrame(u, s, out var target))
                 return false;
             world = target * hand.PairToWorld;
@@ -452,12 +477,13 @@ namespace KinectMocap
 
         /// <summary>Forearm pronation: the twist of the hand about its own axis, relative to where the
         /// untwisted forearm carries it, moves to the forearm; the hand keeps only its swing.</summary>
-        private Quaternion TakeHandTwist(RetargetBone forearm, RetargetBone hand, Body w, Quaternion forearmWorld)
+        private Quaternion TakeHandTwist(RetargetBone forearm, RetargetBone hand, Quaternion forearmWorld)
         {
-            if (!Avatar.IsTracked(hand.Bone) || !TryAim(hand, w, forearmWorld * hand.Chain, out var u)
-                || !TryHandFrame(hand, w, u, out var handWorld))
+            var handFrame = hand.ChainIsIdentity ? forearmWorld : forearmWorld * hand.Chain;
+            if (!Avatar.IsTracked(hand.Bone) || !TryAim(hand, handFrame, out var u)
+                || !TryHandFrame(hand, u, out var handWorld))
                 return forearmWorld;
-            var carried = forearmWorld * hand.Chain * hand.BaseLocal;
+            var carried = handFrame * hand.BaseLocal;
             var x = Quaternion.Conjugate(carried) * handWorld;
             // The twist of x about the hand's axis, (n (x.n), w) normalised, re-expressed about the
             // forearm's axis: the same rotation as CreateFromAxisAngle(axis, TwistAngle(x, n)) without trigonometry.
@@ -469,23 +495,23 @@ namespace KinectMocap
                 tw = -tw;
             }
             float tl = MathF.Sqrt(ts * ts + tw * tw);
-            var twist = tl > 1e-9f ? new Quaternion(Vector3.Normalize(forearm.EndLocal) * (ts / tl), tw / tl) : Quaternion.Identity;
+            var twist = tl > 1e-9f ? new Quaternion(forearm.EndAxisLocal * (ts / tl), tw / tl) : Quaternion.Identity;
             var twisted = forearmWorld * twist;
             hand.PendingHandWorld = handWorld;
             hand.HasPendingHand = true;
             return twisted;
         }
 
-        private void MeasureLegs(Body w)
+        private void MeasureLegs()
         {
             for (int side = 0; side < 2; side++)
             {
                 var hip = side == 0 ? KinectV2Joint.HipLeft : KinectV2Joint.HipRight;
                 var knee = side == 0 ? KinectV2Joint.KneeLeft : KinectV2Joint.KneeRight;
                 var ankle = side == 0 ? KinectV2Joint.AnkleLeft : KinectV2Joint.AnkleRight;
-                if (!IsTracked(w, hip) || !IsTracked(w, knee) || !IsTracked(w, ankle))
+                if (!IsTracked(hip) || !IsTracked(knee) || !IsTracked(ankle))
                     continue;
-                var p = w.Positions;
+                var p = _p;
                 float len = Vector3.Distance(p[(int)hip], p[(int)knee]) + Vector3.Distance(p[(int)knee], p[(int)ankle]);
                 if (!(len > 0.2f && len < 2.5f))
                     continue;
@@ -499,9 +525,9 @@ namespace KinectMocap
 
         private float Scale => _performerLeg > 0f && _avatarLegLength > 0f ? _avatarLegLength / _performerLeg : 1f;
 
-        private Vector3 RootPosition(Body w)
+        private Vector3 RootPosition()
         {
-            var sb = w.Positions[(int)KinectV2Joint.SpineBase];
+            var sb = _p[(int)KinectV2Joint.SpineBase];
             if (!_hasOrigin)
                 Origin = sb;
             float s = Scale;
@@ -534,16 +560,16 @@ namespace KinectMocap
 
         /// <summary>How far to move the hips up so the avatar's lowest foot is as high above its rest
         /// height as the performer's lowest foot is above where it stands.</summary>
-        private float GroundingShift(Body w)
+        private float GroundingShift()
         {
             float perf = float.MaxValue;
             var plane = _floorPlane;
             for (int i = 0; i < 4; i++)
             {
                 var k = i == 0 ? KinectV2Joint.AnkleLeft : i == 1 ? KinectV2Joint.AnkleRight : i == 2 ? KinectV2Joint.FootLeft : KinectV2Joint.FootRight;
-                if (!Has(w, k))
+                if (!Has(k))
                     continue;
-                var q = w.Positions[(int)k];
+                var q = _p[(int)k];
                 float h = plane != Vector4.Zero ? plane.X * q.X + plane.Y * q.Y + plane.Z * q.Z + plane.W : q.Y;
                 perf = MathF.Min(perf, h);
             }
@@ -566,35 +592,29 @@ namespace KinectMocap
             return lowest == float.MaxValue ? 0f : target - lowest;
         }
 
-        private void PlaceBones(Vector3 hips)
-        {
-            for (int i = 0; i < _bones.Length; i++)
-            {
-                var b = _bones[i];
-                b.Position = b.Parent < 0 ? hips : _bones[b.Parent].Position + Vector3.Transform(b.OffsetInParent, _bones[b.Parent].World);
-            }
-        }
-
-        private void Write(HumanoidPose pose, Body w, bool valid)
+        private void Write(HumanoidPose pose, bool valid, float shift)
         {
             pose.IsValid = valid;
-            pose.HipsPosition = _bones.Length > 0 ? _bones[0].Position : Vector3.Zero;
-            for (int i = 0; i < _bones.Length; i++)
+            var confidences = _confidences;
+            var bones = _bones;
+            for (int i = 0; i < bones.Length; i++)
             {
-                var b = _bones[i];
+                var b = bones[i];
                 int h = (int)b.Bone;
+                b.Position.Y += shift;
                 pose.LocalRotations[h] = b.Local;
                 pose.WorldRotations[h] = b.World;
                 pose.WorldPositions[h] = b.Position;
                 pose.Confidence[h] = b.Mode == BoneSolveMode.Rest || b.LostSeconds > 0f || !b.HasGood
                     ? 0f
-                    : MathF.Min(w.Confidences[(int)b.Start], w.Confidences[(int)b.End]);
+                    : MathF.Min(confidences[(int)b.Start], confidences[(int)b.End]);
             }
+            pose.HipsPosition = bones.Length > 0 ? bones[0].Position : Vector3.Zero;
         }
 
-        private static bool Has(Body w, KinectV2Joint k) => w.States[(int)k] != JointTrackingState.NotTracked;
+        private bool Has(KinectV2Joint k) => _st[(int)k] != JointTrackingState.NotTracked;
 
-        private static bool IsTracked(Body w, KinectV2Joint k) => w.States[(int)k] == JointTrackingState.Tracked;
+        private bool IsTracked(KinectV2Joint k) => _st[(int)k] == JointTrackingState.Tracked;
 
         private static float LegLength(AvatarDefinition a, bool left)
         {
@@ -675,7 +695,9 @@ namespace KinectMocap
             {
                 int pj = avatar.GetJoint((HumanBone)parentBone);
                 var pr = sk.RestWorldRotation(pj);
-                b.Chain = Quaternion.Normalize(Quaternion.Conjugate(pr) * skParentRest);
+                // Exactly identity where the mapped parent is the transform parent (the usual case), not
+                // conj(q) * q's rounding, so the per-frame product with it can be skipped.
+                b.Chain = pj == skParent ? Quaternion.Identity : Quaternion.Normalize(Quaternion.Conjugate(pr) * skParentRest);
                 b.OffsetInParent = Vector3.Transform(origin - sk.RestWorldPosition(pj), Quaternion.Conjugate(pr));
             }
             else
