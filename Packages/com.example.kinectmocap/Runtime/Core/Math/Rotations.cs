@@ -162,11 +162,13 @@ namespace KinectMocap
             float lp = primary.LengthSquared(), lb = secondary.LengthSquared();
             if (lp > 1e-6f && lb > 1e-6f && lp < 1e30f && lb < 1e30f)
             {
-                var a = primary / MathF.Sqrt(lp);
-                var sp = secondary - a * Vector3.Dot(a, secondary);
+                // The secondary's part perpendicular to the raw primary needs no square root, so the
+                // two axes' normalisations do not wait on each other.
+                var sp = secondary - primary * (Vector3.Dot(primary, secondary) / lp);
                 float ls = sp.LengthSquared();
                 if (ls > 1e-6f * lb)
                 {
+                    var a = primary / MathF.Sqrt(lp);
                     var sv = sp / MathF.Sqrt(ls);
                     var c = Vector3.Cross(a, sv);
                     rotation = FromMatrixFloat(a.X, sv.X, c.X, a.Y, sv.Y, c.Y, a.Z, sv.Z, c.Z);

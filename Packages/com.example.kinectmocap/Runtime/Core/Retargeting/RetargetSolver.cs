@@ -257,7 +257,11 @@ namespace KinectMocap
             Quaternion local;
             if (ok)
             {
-                local = Quaternion.Normalize(Quaternion.Conjugate(frame) * world);
+                // Every solved world rotation is a product of unit quaternions made this frame, unit to
+                // within a few float ulps per level (~1e-6 at the hands), so neither it nor the local
+                // rotation is normalised again: a normalisation's latency would sit on the chain from
+                // the hips to the hands. Only rotations carried over from earlier frames are normalised.
+                local = Quaternion.Conjugate(frame) * world;
                 b.LastGoodLocal = local;
                 b.HasGood = true;
                 b.LostSeconds = 0f;
@@ -268,7 +272,7 @@ namespace KinectMocap
                     // frame * conj(frame) * world is world: take it as solved, so the children's frames
                     // wait on one product less; the local rotation is then off the parent-to-child critical path.
                     b.Local = local;
-                    b.World = Quaternion.Normalize(world);
+                    b.World = world;
                     return;
                 }
             }
@@ -358,11 +362,11 @@ namespace KinectMocap
                     if (b.HasFootPair && TryFootSecondary(b, out var foot) && Rotations.TryFromFrame(u, foot, out var fd))
                         fallback = fd * b.FootPairToWorld;
                     else if (b.HasLast)
-                        fallback = Rotations.FromTo(Vector3.Transform(b.EndLocal, b.LastWorld), u) * b.LastWorld;
+                        fallback = Quaternion.Normalize(Rotations.FromTo(Vector3.Transform(b.EndLocal, b.LastWorld), u) * b.LastWorld);
                     else
                         fallback = Rotations.FromTo(b.EndRest, u) * b.RestWorld;
                     world = weight <= 0f ? fallback
-                        : Quaternion.Slerp(fallback, Rotations.SameHemisphere(bent, fallback), weight);
+                        : Quaternion.Normalize(Quaternion.Slerp(fallback, Rotations.SameHemisphere(bent, fallback), weight));
                     return true;
                 }
                 case BoneSolveMode.MinimalSwing:
@@ -495,7 +499,8 @@ namespace KinectMocap
                 tw = -tw;
             }
             float tl = MathF.Sqrt(ts * ts + tw * tw);
-            var twist = tl > 1e-9f ? new Quaternion(forearm.EndAxisLocal * (ts / tl), tw / tl) : Quaternion.Identity;
+            float inv = 1f / tl;
+            var twist = tl > 1e-9f ? new Quaternion(forearm.EndAxisLocal * (ts * inv), tw * inv) : Quaternion.Identity;
             var twisted = forearmWorld * twist;
             hand.PendingHandWorld = handWorld;
             hand.HasPendingHand = true;
