@@ -79,6 +79,17 @@ namespace KinectMocap
             return ToUnitQuaternion(cx * sh, cy * sh, cz * sh, Math.Cos(half));
         }
 
+        /// <summary>Vector3.Transform(v, q) for a unit q in two cross products instead of two quaternion
+        /// products (v + 2w (q.xyz x v) + 2 q.xyz x (q.xyz x v)), for the solver's per-bone work.</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        internal static Vector3 Rotate(Vector3 v, Quaternion q)
+        {
+            var u = new Vector3(q.X, q.Y, q.Z);
+            var t = Vector3.Cross(u, v);
+            t += t;
+            return v + t * q.W + Vector3.Cross(u, t);
+        }
+
         /// <summary>A unit vector perpendicular to <paramref name="v"/> (any length); +X for a zero vector.</summary>
         public static Vector3 AnyPerpendicular(Vector3 v)
         {
@@ -155,6 +166,7 @@ namespace KinectMocap
         /// part perpendicular to it: TryFromAxes(UnitX, UnitY, primary, secondary) without the rest
         /// pair's work, for rest pairs that are fixed and can be inverted once
         /// (TryFromAxes(r1, r2, t1, t2) = TryFromFrame(t1, t2) * conj(TryFromFrame(r1, r2))).</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
         public static bool TryFromFrame(Vector3 primary, Vector3 secondary, out Quaternion rotation)
         {
             // Float for the common case: both at least 1 mm long and more than 1 mrad apart, where

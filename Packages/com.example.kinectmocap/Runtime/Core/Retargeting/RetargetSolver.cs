@@ -230,7 +230,7 @@ namespace KinectMocap
                 var parent = _bones[b.Parent];
                 var parentWorld = parent.World;
                 frame = b.ChainIsIdentity ? parentWorld : parentWorld * b.Chain;
-                b.Position = parent.Position + Vector3.Transform(b.OffsetInParent, parentWorld);
+                b.Position = parent.Position + Rotations.Rotate(b.OffsetInParent, parentWorld);
             }
             else
             {
@@ -362,7 +362,7 @@ namespace KinectMocap
                     if (b.HasFootPair && TryFootSecondary(b, out var foot) && Rotations.TryFromFrame(u, foot, out var fd))
                         fallback = fd * b.FootPairToWorld;
                     else if (b.HasLast)
-                        fallback = Quaternion.Normalize(Rotations.FromTo(Vector3.Transform(b.EndLocal, b.LastWorld), u) * b.LastWorld);
+                        fallback = Quaternion.Normalize(Rotations.FromTo(Rotations.Rotate(b.EndLocal, b.LastWorld), u) * b.LastWorld);
                     else
                         fallback = Rotations.FromTo(b.EndRest, u) * b.RestWorld;
                     world = weight <= 0f ? fallback
@@ -413,7 +413,7 @@ namespace KinectMocap
                 return true;
             }
             d /= MathF.Sqrt(ld);
-            var a = Vector3.Transform(b.StartToOriginLocal, frame);
+            var a = Rotations.Rotate(b.StartToOriginLocal, frame);
             float da = Vector3.Dot(d, a);
             float disc = da * da - a.LengthSquared() + b.EndLength * b.EndLength;
             if (disc < 0f)
@@ -429,7 +429,7 @@ namespace KinectMocap
         private static Quaternion MinimalSwing(RetargetBone b, Quaternion frame, Vector3 u)
         {
             var carried = frame * b.BaseLocal;
-            return Rotations.FromTo(Vector3.Transform(b.EndLocal, carried), u) * carried;
+            return Rotations.FromTo(Rotations.Rotate(b.EndLocal, carried), u) * carried;
         }
 
         private bool TrySecondary(RetargetBone b, out Vector3 s)
