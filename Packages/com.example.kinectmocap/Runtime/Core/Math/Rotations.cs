@@ -268,7 +268,8 @@ namespace KinectMocap
             return (float)Math.Atan2(Math.Sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
         }
 
-        public static bool IsFinite(Vector3 v) => float.IsFinite(v.X) && float.IsFinite(v.Y) && float.IsFinite(v.Z);
+        // x * 0 is NaN for an infinite or NaN x and ±0 otherwise: one vector compare instead of three branches.
+        public static bool IsFinite(Vector3 v) => v * 0f == Vector3.Zero;
 
         public static bool IsFinite(Quaternion q) =>
             float.IsFinite(q.X) && float.IsFinite(q.Y) && float.IsFinite(q.Z) && float.IsFinite(q.W);

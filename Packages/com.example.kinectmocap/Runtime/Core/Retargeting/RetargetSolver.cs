@@ -606,10 +606,14 @@ namespace KinectMocap
             {
                 var b = bones[i];
                 int h = (int)b.Bone;
-                b.Position.Y += shift;
+                // Shifted in a register: adding to the stored Y and reading the vector back would stall
+                // on store forwarding.
+                var position = b.Position;
+                position.Y += shift;
+                b.Position = position;
                 pose.LocalRotations[h] = b.Local;
                 pose.WorldRotations[h] = b.World;
-                pose.WorldPositions[h] = b.Position;
+                pose.WorldPositions[h] = position;
                 pose.Confidence[h] = b.Mode == BoneSolveMode.Rest || b.LostSeconds > 0f || !b.HasGood
                     ? 0f
                     : MathF.Min(confidences[(int)b.Start], confidences[(int)b.End]);
