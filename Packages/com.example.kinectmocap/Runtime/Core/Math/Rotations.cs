@@ -79,6 +79,17 @@ namespace KinectMocap
             return ToUnitQuaternion(cx * sh, cy * sh, cz * sh, Math.Cos(half));
         }
 
+        /// <summary>Vector3.Transform(v, q) for a unit q in two cross products instead of two quaternion
+        /// products (v + 2w (q.xyz x v) + 2 q.xyz x (q.xyz x v)), for the solver's per-bone work.</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        internal static Vector3 Rotate(Vector3 v, Quaternion q)
+        {
+            var u = new Vector3(q.X, q.Y, q.Z);
+            var t = Vector3.Cross(u, v);
+            t += t;
+            return v + t * q.W + Vector3.Cross(u, t);
+        }
+
         /// <summary>A unit vector perpendicular to <paramref name="v"/> (any length); +X for a zero vector.</summary>
         public static Vector3 AnyPerpendicular(Vector3 v)
         {
@@ -155,6 +166,7 @@ namespace KinectMocap
         /// part perpendicular to it: TryFromAxes(UnitX, UnitY, primary, secondary) without the rest
         /// pair's work, for rest pairs that are fixed and can be inverted once
         /// (TryFromAxes(r1, r2, t1, t2) = TryFromFrame(t1, t2) * conj(TryFromFrame(r1, r2))).</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
         public static bool TryFromFrame(Vector3 primary, Vector3 secondary, out Quaternion rotation)
         {
             // Float for the common case: both at least 1 mm long and more than 1 mrad apart, where
@@ -162,11 +174,13 @@ namespace KinectMocap
             float lp = primary.LengthSquared(), lb = secondary.LengthSquared();
             if (lp > 1e-6f && lb > 1e-6f && lp < 1e30f && lb < 1e30f)
             {
-                var a = primary / MathF.Sqrt(lp);
-                var sp = secondary - a * Vector3.Dot(a, secondary);
+                // The secondary's part perpendicular to the raw primary needs no square root, so the
+                // two axes' normalisations do not wait on each other.
+                var sp = secondary - primary * (Vector3.Dot(primary, secondary) / lp);
                 float ls = sp.LengthSquared();
                 if (ls > 1e-6f * lb)
                 {
+                    var a = primary / MathF.Sqrt(lp);
                     var sv = sp / MathF.Sqrt(ls);
                     var c = Vector3.Cross(a, sv);
                     rotation = FromMatrixFloat(a.X, sv.X, c.X, a.Y, sv.Y, c.Y, a.Z, sv.Z, c.Z);
@@ -254,7 +268,8 @@ namespace KinectMocap
             return (float)Math.Atan2(Math.Sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
         }
 
-        public static bool IsFinite(Vector3 v) => float.IsFinite(v.X) && float.IsFinite(v.Y) && float.IsFinite(v.Z);
+        // x * 0 is NaN for an infinite or NaN x and ±0 otherwise: one vector compare instead of three branches.
+        public static bool IsFinite(Vector3 v) => v * 0f == Vector3.Zero;
 
         public static bool IsFinite(Quaternion q) =>
             float.IsFinite(q.X) && float.IsFinite(q.Y) && float.IsFinite(q.Z) && float.IsFinite(q.W);
