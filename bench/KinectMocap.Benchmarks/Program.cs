@@ -1,5 +1,7 @@
 // Runs the benchmarks: dotnet run -c Release --project bench/KinectMocap.Benchmarks -- --filter '*'
-// For a profiler: `-- --loop SolveOne 20` calls one RetargetBenchmarks method for 20 s in a plain loop.
+// For a profiler: `-- --loop SolveOne 20` calls one RetargetBenchmarks method for 20 s in a plain loop;
+// `-- --loop Fuse 5` does the same for FusionBenchmarks.Fuse (six bodies, stabilizer on; `Fuse1`, `FuseNoStabilizer`,
+// `Fuse1NoStabilizer` for the other parameter sets).
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
@@ -46,18 +48,11 @@ namespace KinectMocap.Benchmarks
         /// <summary>One benchmark method, repeatedly, for about <paramref name="seconds"/>; prints ns per call.</summary>
         private static void Loop(string method, double seconds)
         {
-            var b = new RetargetBenchmarks();
-            b.Setup();
-            Action call = method switch
-            {
-                nameof(RetargetBenchmarks.Baseline) => () => b.Baseline(),
-                nameof(RetargetBenchmarks.SolveOne) => () => b.SolveOne(),
-                nameof(RetargetBenchmarks.FilterOne) => () => b.FilterOne(),
-                nameof(RetargetBenchmarks.FilterOneWithOrientations) => () => b.FilterOneWithOrientations(),
-                nameof(RetargetBenchmarks.FilterAndSolve) => () => b.FilterAndSolve(),
-                nameof(RetargetBenchmarks.Pipeline) => () => b.Pipeline(),
-                _ => throw new ArgumentException($"no RetargetBenchmarks method {method}"),
-            };
+            Action call;
+            if (method.StartsWith(nameof(FusionBenchmarks.Fuse), StringComparison.Ordinal))
+                call = FusionCall(method);
+            else
+                call = RetargetCall(method);
             // Chunks of 20,000 calls. On a shared machine wall time includes other processes' turns;
             // the thread's own CPU time (Linux) does not, so the fastest chunk by CPU time is reported too.
             var total = Stopwatch.StartNew();
@@ -77,6 +72,35 @@ namespace KinectMocap.Benchmarks
             cpu.Sort();
             Console.WriteLine($"{method}: wall min {wall[0]:F1} ns, median {wall[wall.Count / 2]:F1} ns; "
                 + $"thread CPU min {cpu[0]:F1} ns, median {cpu[cpu.Count / 2]:F1} ns per call ({wall.Count} chunks of 20,000)");
+        }
+        private static Action RetargetCall(string method)
+        {
+            var b = new RetargetBenchmarks();
+            b.Setup();
+            return method switch
+            {
+                nameof(RetargetBenchmarks.Baseline) => () => b.Baseline(),
+                nameof(RetargetBenchmarks.SolveOne) => () => b.SolveOne(),
+                nameof(RetargetBenchmarks.FilterOne) => () => b.FilterOne(),
+                nameof(RetargetBenchmarks.FilterOneWithOrientations) => () => b.FilterOneWithOrientations(),
+                nameof(RetargetBenchmarks.FilterAndSolve) => () => b.FilterAndSolve(),
+                nameof(RetargetBenchmarks.Pipeline) => () => b.Pipeline(),
+                _ => throw new ArgumentException($"no RetargetBenchmarks method {method}"),
+            };
+        }
+
+        /// <summary>FusionBenchmarks.Fuse: "Fuse" six bodies, "Fuse1" one; a "NoStabilizer" suffix turns the stabilizer off.</summary>
+        private static Action FusionCall(string method)
+        {
+            var rest = method.Substring(nameof(FusionBenchmarks.Fuse).Length);
+            bool stabilize = !rest.EndsWith("NoStabilizer", StringComparison.Ordinal);
+            if (!stabilize)
+                rest = rest.Substring(0, rest.Length - "NoStabilizer".Length);
+            if (rest != "" && rest != "1" && rest != "6")
+                throw new ArgumentException($"no fusion loop {method}: Fuse, Fuse1, Fuse6, each optionally with NoStabilizer");
+            var b = new FusionBenchmarks { Bodies = rest == "1" ? 1 : 6, Stabilize = stabilize };
+            b.Setup();
+            return () => b.Fuse();
         }
     }
 }
