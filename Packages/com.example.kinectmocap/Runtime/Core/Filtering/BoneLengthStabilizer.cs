@@ -19,6 +19,9 @@ namespace KinectMocap
 
         private readonly JointSet _jointSet;
         private readonly RunningMedian?[] _lengths;
+        // The joint set's tables as arrays: read per joint per frame, where interface indexing costs.
+        private readonly int[] _parents;
+        private readonly int[] _order;
         private readonly Vector3[] _input = new Vector3[Body.MaxJoints];
         private readonly Vector3[] _shift = new Vector3[Body.MaxJoints];
         private ulong _trackingId;
@@ -31,9 +34,15 @@ namespace KinectMocap
                 throw new ArgumentOutOfRangeException(nameof(window), window, "window must hold at least one frame");
             Window = window;
             _lengths = new RunningMedian?[jointSet.Count];
+            _parents = new int[jointSet.Count];
+            _order = new int[jointSet.Count];
             for (int j = 0; j < jointSet.Count; j++)
-                if (jointSet.GetParent(j) >= 0)
+            {
+                _parents[j] = jointSet.GetParent(j);
+                _order[j] = jointSet.TopologicalOrder[j];
+                if (_parents[j] >= 0)
                     _lengths[j] = new RunningMedian(window);
+            }
         }
 
         public int Window { get; }
@@ -67,36 +76,36 @@ namespace KinectMocap
             }
             var positions = body.Positions;
             var states = body.States;
-            int count = _jointSet.Count;
-            Array.Copy(positions, _input, count);
+            var input = _input;
+            var shift = _shift;
+            var parents = _parents;
+            var order = _order;
+            Array.Copy(positions, input, order.Length);
 
-            for (int j = 0; j < count; j++)
-            {
-                int p = _jointSet.GetParent(j);
-                if (p < 0 || states[j] != JointTrackingState.Tracked || states[p] != JointTrackingState.Tracked)
-                    continue;
-                float length = Vector3.Distance(_input[j], _input[p]);
-                if (length > 0f && float.IsFinite(length))
-                    _lengths[j]!.Add(length);
-            }
-
-            var order = _jointSet.TopologicalOrder;
-            for (int k = 0; k < order.Count; k++)
+            // One pass, parents first: a segment's median depends only on its own samples, so recording
+            // this frame's length and then reading the median joint by joint equals recording all first.
+            for (int k = 0; k < order.Length; k++)
             {
                 int j = order[k];
-                int p = _jointSet.GetParent(j);
-                _shift[j] = Vector3.Zero;
-                if (p < 0 || states[j] == JointTrackingState.NotTracked)
+                int p = parents[j];
+                shift[j] = Vector3.Zero;
+                var state = states[j];
+                if (p < 0 || state == JointTrackingState.NotTracked)
                     continue;
-                var offset = _input[j] - _input[p];
-                if (!Rotations.IsFinite(offset))
-                    continue;
+                var offset = input[j] - input[p];
                 float length = offset.Length();
                 var median = _lengths[j]!;
-                if (length > 0f && float.IsFinite(length) && median.Count > 0)
-                    offset *= median.Median / length;
-                var moved = _input[p] + _shift[p] + offset;
-                _shift[j] = moved - _input[j];
+                if (length > 0f && float.IsFinite(length))
+                {
+                    if (state == JointTrackingState.Tracked && states[p] == JointTrackingState.Tracked)
+                        median.Add(length);
+                    if (median.Count > 0)
+                        offset *= median.Median / length;
+                }
+                else if (!Rotations.IsFinite(offset))
+                    continue;
+                var moved = input[p] + shift[p] + offset;
+                shift[j] = moved - input[j];
                 positions[j] = moved;
             }
         }

@@ -16,7 +16,10 @@ namespace KinectMocap
 
         private readonly FusionSettings _s;
         private readonly RigidPose[] _poses;
+        private readonly bool[] _poseIsIdentity;
         private readonly int _sensors;
+        private readonly float _outlierGate2;
+        private readonly float _agreementScale2;
 
         // Views: sensor k's body b moved into the reference space, at slot k * 6 + b.
         private readonly Body[] _views;
@@ -32,6 +35,13 @@ namespace KinectMocap
         private readonly int[] _clusterTrack;
         private int _clusters;
 
+        // Matching scratch: squared hip distances of one sensor's views to the clusters before it, [b * clusters + c];
+        // which of that sensor's views joined one; track-to-cluster costs, [t * clusters + c]; each track's cluster.
+        private readonly float[] _viewToCluster;
+        private readonly bool[] _joined = new bool[MaxPerSensor];
+        private readonly float[] _trackCost;
+        private readonly int[] _trackCluster = new int[BodyFrame.MaxBodies];
+
         private readonly FusedTrack[] _tracks = new FusedTrack[BodyFrame.MaxBodies];
         private readonly bool[] _trackTaken = new bool[BodyFrame.MaxBodies];
         private ulong _nextId = 1;
@@ -44,12 +54,27 @@ namespace KinectMocap
         private readonly bool[] _tracked;
         private readonly float[] _sortValue;
         private readonly float[] _sortWeight;
+        private readonly float[] _r2;
+
+        // The members of the cluster being fused, in sensor order: their joints and weights, read per joint.
+        private int _memberViews;
+        private readonly Vector3[][] _memberPositions;
+        private readonly JointTrackingState[][] _memberStates;
+        private readonly float[][] _memberConfidences;
+        private readonly float[] _memberWeight;
+        private readonly float[] _memberDistance;
+        private readonly int[] _memberSensor;
 
         public WeightedFusion(RigidPose[] poses, FusionSettings settings)
         {
             _poses = poses;
             _s = settings;
             _sensors = poses.Length;
+            _outlierGate2 = settings.OutlierGate * settings.OutlierGate;
+            _agreementScale2 = settings.AgreementScale * settings.AgreementScale;
+            _poseIsIdentity = new bool[_sensors];
+            for (int k = 0; k < _sensors; k++)
+                _poseIsIdentity[k] = poses[k].Position == Vector3.Zero && poses[k].Rotation == Quaternion.Identity;
             _views = new Body[_sensors * MaxPerSensor];
             for (int i = 0; i < _views.Length; i++)
                 _views[i] = new Body();
@@ -62,6 +87,8 @@ namespace KinectMocap
             _centre = new Vector3[maxClusters];
             _memberCount = new int[maxClusters];
             _clusterTrack = new int[maxClusters];
+            _viewToCluster = new float[MaxPerSensor * maxClusters];
+            _trackCost = new float[BodyFrame.MaxBodies * maxClusters];
             for (int t = 0; t < _tracks.Length; t++)
                 _tracks[t] = new FusedTrack(_sensors);
             _x = new Vector3[_sensors];
@@ -71,6 +98,13 @@ namespace KinectMocap
             _tracked = new bool[_sensors];
             _sortValue = new float[_sensors];
             _sortWeight = new float[_sensors];
+            _r2 = new float[_sensors];
+            _memberPositions = new Vector3[_sensors][];
+            _memberStates = new JointTrackingState[_sensors][];
+            _memberConfidences = new float[_sensors][];
+            _memberWeight = new float[_sensors];
+            _memberDistance = new float[_sensors];
+            _memberSensor = new int[_sensors];
         }
 
         public void Reset()
@@ -90,7 +124,7 @@ namespace KinectMocap
                 var track = _tracks[t];
                 if (!track.Active)
                     continue;
-                int c = Array.IndexOf(_clusterTrack, t, 0, _clusters);
+                int c = _trackCluster[t];
                 if (c < 0)
                 {
                     if (++track.Missed > _s.TrackMemoryFrames)
@@ -116,11 +150,34 @@ namespace KinectMocap
                     if (b >= count || !frame!.Bodies[b].IsTracked)
                         continue;
                     var view = _views[slot];
-                    ReferenceSpace.Transform(frame.Bodies[b], _poses[k], view, Joints);
+                    LoadView(frame.Bodies[b], k, view);
                     if (TryHips(view, out _viewHips[slot]))
                         _viewValid[slot] = true;
                 }
             }
+        }
+
+        /// <summary>What fusion reads of a body, moved into the reference space: positions, states, confidences, ids,
+        /// hands and face. Orientations are left out: the weighted policy fuses positions only.</summary>
+        private void LoadView(Body from, int sensor, Body view)
+        {
+            view.TrackingId = from.TrackingId;
+            view.IsTracked = from.IsTracked;
+            view.FaceDetected = from.FaceDetected;
+            view.LeftHand = from.LeftHand;
+            view.RightHand = from.RightHand;
+            Array.Copy(from.States, view.States, Joints);
+            Array.Copy(from.Confidences, view.Confidences, Joints);
+            if (_poseIsIdentity[sensor])
+            {
+                Array.Copy(from.Positions, view.Positions, Joints);
+                return;
+            }
+            var pose = _poses[sensor];
+            var source = from.Positions;
+            var into = view.Positions;
+            for (int j = 0; j < Joints; j++)
+                into[j] = pose.TransformPoint(source[j]);
         }
 
         /// <summary>SpineBase when seen, else the mean of the joints that are.</summary>
@@ -146,46 +203,60 @@ namespace KinectMocap
         }
 
         /// <summary>Greedy one-to-one matching, sensor by sensor: each view joins the nearest cluster (by hips,
-        /// within MatchGate) that has no view of its sensor yet, closest pairs first; the rest start clusters.</summary>
+        /// within MatchGate) that has no view of its sensor yet, closest pairs first; the rest start clusters.
+        /// A cluster's centre only moves when a view of this sensor joins it, after which no other view of
+        /// this sensor may join it, so the distances are computed once per sensor.</summary>
         private void Cluster()
         {
             _clusters = 0;
             float gate2 = _s.MatchGate * _s.MatchGate;
+            var d2 = _viewToCluster;
             for (int k = 0; k < _sensors; k++)
             {
                 int existing = _clusters;
-                while (true)
+                int first = k * MaxPerSensor;
+                for (int b = 0; b < MaxPerSensor; b++)
                 {
-                    int bestC = -1, bestV = -1;
+                    _joined[b] = false;
+                    if (!_viewValid[first + b])
+                        continue;
+                    var hips = _viewHips[first + b];
+                    for (int c = 0; c < existing; c++)
+                        d2[b * existing + c] = Vector3.DistanceSquared(_centre[c], hips);
+                }
+                while (existing > 0)
+                {
+                    int bestC = -1, bestB = -1;
                     float best = gate2;
                     for (int b = 0; b < MaxPerSensor; b++)
                     {
-                        int v = k * MaxPerSensor + b;
-                        if (!_viewValid[v] || IsMember(v, existing))
+                        if (!_viewValid[first + b] || _joined[b])
                             continue;
                         for (int c = 0; c < existing; c++)
                         {
                             if (_members[c * _sensors + k] != NoView)
                                 continue;
-                            float d = Vector3.DistanceSquared(_centre[c], _viewHips[v]);
+                            float d = d2[b * existing + c];
                             if (d <= best)
                             {
                                 best = d;
                                 bestC = c;
-                                bestV = v;
+                                bestB = b;
                             }
                         }
                     }
                     if (bestC < 0)
                         break;
+                    int bestV = first + bestB;
+                    _joined[bestB] = true;
                     _members[bestC * _sensors + k] = bestV;
                     _centre[bestC] = (_centre[bestC] * _memberCount[bestC] + _viewHips[bestV]) / (_memberCount[bestC] + 1);
                     _memberCount[bestC]++;
                 }
                 for (int b = 0; b < MaxPerSensor; b++)
                 {
-                    int v = k * MaxPerSensor + b;
-                    if (!_viewValid[v] || IsMember(v, existing))
+                    int v = first + b;
+                    if (!_viewValid[v] || _joined[b])
                         continue;
                     int c = _clusters++;
                     for (int i = 0; i < _sensors; i++)
@@ -197,40 +268,41 @@ namespace KinectMocap
             }
         }
 
-        private bool IsMember(int view, int clusters)
-        {
-            int k = view / MaxPerSensor;
-            for (int c = 0; c < clusters; c++)
-                if (_members[c * _sensors + k] == view)
-                    return true;
-            return false;
-        }
-
         /// <summary>Clusters to living tracks: a sensor's tracking id seen before wins, then the nearest hips
         /// within TrackGate, greedily; the clusters left start new tracks while there is room for six.</summary>
         private void AssignTracks()
         {
-            for (int c = 0; c < _clusters; c++)
+            int clusters = _clusters;
+            for (int c = 0; c < clusters; c++)
                 _clusterTrack[c] = -1;
             Array.Clear(_trackTaken, 0, _trackTaken.Length);
             float gate2 = _s.TrackGate * _s.TrackGate;
+            var cost = _trackCost;
+            for (int t = 0; t < _tracks.Length; t++)
+            {
+                _trackCluster[t] = -1;
+                var track = _tracks[t];
+                if (!track.Active)
+                    continue;
+                for (int c = 0; c < clusters; c++)
+                    cost[t * clusters + c] = SharesId(c, track) ? -1f : Vector3.DistanceSquared(track.LastHips, _centre[c]);
+            }
             while (true)
             {
                 int bestC = -1, bestT = -1;
                 float best = float.MaxValue;
                 for (int t = 0; t < _tracks.Length; t++)
                 {
-                    var track = _tracks[t];
-                    if (!track.Active || _trackTaken[t])
+                    if (!_tracks[t].Active || _trackTaken[t])
                         continue;
-                    for (int c = 0; c < _clusters; c++)
+                    for (int c = 0; c < clusters; c++)
                     {
                         if (_clusterTrack[c] >= 0)
                             continue;
-                        float cost = SharesId(c, track) ? -1f : Vector3.DistanceSquared(track.LastHips, _centre[c]);
-                        if (cost > gate2 || cost >= best)
+                        float cc = cost[t * clusters + c];
+                        if (cc > gate2 || cc >= best)
                             continue;
-                        best = cost;
+                        best = cc;
                         bestC = c;
                         bestT = t;
                     }
@@ -238,9 +310,10 @@ namespace KinectMocap
                 if (bestC < 0)
                     break;
                 _clusterTrack[bestC] = bestT;
+                _trackCluster[bestT] = bestC;
                 _trackTaken[bestT] = true;
             }
-            for (int c = 0; c < _clusters; c++)
+            for (int c = 0; c < clusters; c++)
             {
                 if (_clusterTrack[c] >= 0)
                     continue;
@@ -250,6 +323,7 @@ namespace KinectMocap
                         continue;
                     _tracks[t].Start(_nextId++);
                     _clusterTrack[c] = t;
+                    _trackCluster[t] = c;
                     break;
                 }
             }
@@ -270,12 +344,20 @@ namespace KinectMocap
         {
             Orient(c, track);
             float bestView = -1f;
+            _memberViews = 0;
             for (int k = 0; k < _sensors; k++)
             {
                 int v = _members[c * _sensors + k];
                 if (v == NoView)
                     continue;
                 var view = _views[v];
+                int m = _memberViews++;
+                _memberPositions[m] = view.Positions;
+                _memberStates[m] = view.States;
+                _memberConfidences[m] = view.Confidences;
+                _memberWeight[m] = _viewWeight[v];
+                _memberDistance[m] = _viewDistance[v];
+                _memberSensor[m] = k;
                 track.SensorIds[k] = view.TrackingId;
                 fused.FaceDetected |= view.FaceDetected;
                 if (_viewWeight[v] > bestView)
@@ -288,7 +370,7 @@ namespace KinectMocap
             fused.TrackingId = track.Id;
             fused.IsTracked = true;
             for (int j = 0; j < Joints; j++)
-                FuseJoint(c, j, track, fused, index, output);
+                FuseJoint(j, track, fused, index, output);
             if (_s.StabilizeBoneLengths)
                 track.Stabilizer.Step(fused);
 
@@ -374,28 +456,25 @@ namespace KinectMocap
         /// <summary>Below this much evidence either way a sensor keeps last frame's labelling.</summary>
         private const float SwapMargin = 0.25f;
 
-        private void FuseJoint(int c, int j, FusedTrack track, Body fused, int index, FusedFrame output)
+        private void FuseJoint(int j, FusedTrack track, Body fused, int index, FusedFrame output)
         {
             int n = 0;
-            for (int k = 0; k < _sensors; k++)
+            float inferred = _s.InferredWeight;
+            for (int m = 0; m < _memberViews; m++)
             {
-                int v = _members[c * _sensors + k];
-                if (v == NoView)
-                    continue;
-                var view = _views[v];
-                var state = view.States[j];
+                var state = _memberStates[m][j];
                 if (state == JointTrackingState.NotTracked)
                     continue;
-                var x = view.Positions[j];
+                var x = _memberPositions[m][j];
                 if (!Rotations.IsFinite(x))
                     continue;
-                float distance = _viewDistance[v];
-                float state01 = state == JointTrackingState.Tracked ? 1f : _s.InferredWeight;
+                bool isTracked = state == JointTrackingState.Tracked;
+                float viewWeight = _memberWeight[m];
                 _x[n] = x;
-                _w[n] = state01 * _viewWeight[v] * distance;
-                _c[n] = MathF.Min(1f, view.Confidences[j] * _viewWeight[v]);
-                _k[n] = k;
-                _tracked[n] = state == JointTrackingState.Tracked;
+                _w[n] = (isTracked ? 1f : inferred) * viewWeight * _memberDistance[m];
+                _c[n] = MathF.Min(1f, _memberConfidences[m][j] * viewWeight);
+                _k[n] = _memberSensor[m];
+                _tracked[n] = isTracked;
                 n++;
             }
             if (n == 0)
@@ -413,10 +492,11 @@ namespace KinectMocap
             uint mask = 0;
             for (int i = 0; i < n; i++)
             {
-                if (!(_w[i] > 0f))
+                float w = _w[i];
+                if (!(w > 0f))
                     continue;
-                sum += _x[i] * _w[i];
-                total += _w[i];
+                sum += _x[i] * w;
+                total += w;
                 miss *= 1f - _c[i];
                 tracked |= _tracked[i];
                 mask |= 1u << _k[i];
@@ -431,9 +511,17 @@ namespace KinectMocap
         /// (per axis) and rejects those beyond OutlierGate; if that leaves none, the heaviest stays.</summary>
         private void Agree(int n)
         {
-            var m = new Vector3(WeightedMedian(n, 0), WeightedMedian(n, 1), WeightedMedian(n, 2));
-            float gate2 = _s.OutlierGate * _s.OutlierGate;
-            float scale2 = _s.AgreementScale * _s.AgreementScale;
+            Vector3 m;
+            if (n == 2)
+            {
+                // Two candidates: the heavier one on every axis, or halfway when they weigh the same.
+                float w0 = _w[0], w1 = _w[1];
+                m = w0 > w1 ? _x[0] : w1 > w0 ? _x[1] : 0.5f * (_x[0] + _x[1]);
+            }
+            else
+                m = new Vector3(WeightedMedian(n, 0), WeightedMedian(n, 1), WeightedMedian(n, 2));
+            float gate2 = _outlierGate2;
+            float scale2 = _agreementScale2;
             int heaviest = 0;
             bool any = false;
             for (int i = 0; i < n; i++)
@@ -441,14 +529,14 @@ namespace KinectMocap
                 if (_w[i] > _w[heaviest])
                     heaviest = i;
                 float r2 = Vector3.DistanceSquared(_x[i], m);
-                if (r2 > gate2)
-                    continue;
-                any = true;
+                _r2[i] = r2;
+                if (!(r2 > gate2))
+                    any = true;
             }
             float keep = _w[heaviest], keepConfidence = _c[heaviest];
             for (int i = 0; i < n; i++)
             {
-                float r2 = Vector3.DistanceSquared(_x[i], m);
+                float r2 = _r2[i];
                 float a = r2 > gate2 ? 0f : 1f / (1f + r2 / scale2);
                 _w[i] *= a;
                 _c[i] *= a;
@@ -461,15 +549,9 @@ namespace KinectMocap
             }
         }
 
+        /// <summary>Three or more candidates (two are handled in <see cref="Agree"/>).</summary>
         private float WeightedMedian(int n, int axis)
         {
-            if (n == 2)
-            {
-                // Two candidates: the heavier one, or halfway when they weigh the same.
-                float x0 = axis == 0 ? _x[0].X : axis == 1 ? _x[0].Y : _x[0].Z;
-                float x1 = axis == 0 ? _x[1].X : axis == 1 ? _x[1].Y : _x[1].Z;
-                return _w[0] > _w[1] ? x0 : _w[1] > _w[0] ? x1 : 0.5f * (x0 + x1);
-            }
             float total = 0f;
             for (int i = 0; i < n; i++)
             {
