@@ -41,70 +41,78 @@ namespace KinectMocap
         }
 
         /// <summary>Adds a finite sample, dropping the oldest once the window is full. A full window replaces the
-        /// oldest sample in place: one search finds it, one finds the new sample's slot on the side it moves to,
-        /// and only the samples between shift by one (on a steady signal, a third of the window on average).</summary>
+        /// oldest sample in place: the copy of it nearest the new sample's slot goes, and only the samples strictly
+        /// between the two move by one (for independent samples a third of the window on average; none when the
+        /// new sample equals the oldest or a neighbour of it).</summary>
         public void Add(float value)
         {
             var sorted = _sorted;
+            var ring = _ring;
             int n = _count;
-            if (n == _ring.Length)
+            int next = _next;
+            if (n == ring.Length)
             {
-                int at = IndexOf(sorted, n, _ring[_next]);
-                if (value > sorted[at])
+                float oldest = ring[next];
+                if (value > oldest)
                 {
-                    // Slots at+1 .. to-1 hold the samples below value: they move down one.
-                    int to = UpperBound(sorted, at + 1, n, value);
-                    new ReadOnlySpan<float>(sorted, at + 1, to - at - 1).CopyTo(new Span<float>(sorted, at, to - at - 1));
+                    int at = UpperBound(sorted, 0, n, oldest) - 1;
+                    int to = LowerBound(sorted, at + 1, n, value);
+                    for (int i = at; i < to - 1; i++)
+                        sorted[i] = sorted[i + 1];
                     sorted[to - 1] = value;
                 }
-                else
+                else if (value < oldest)
                 {
-                    // Slots from .. at-1 hold the samples above value: they move up one.
+                    int at = LowerBound(sorted, 0, n, oldest);
                     int from = UpperBound(sorted, 0, at, value);
-                    new ReadOnlySpan<float>(sorted, from, at - from).CopyTo(new Span<float>(sorted, from + 1, at - from));
+                    for (int i = at; i > from; i--)
+                        sorted[i] = sorted[i - 1];
                     sorted[from] = value;
                 }
             }
             else
             {
-                int i = UpperBound(sorted, 0, n, value);
-                new ReadOnlySpan<float>(sorted, i, n - i).CopyTo(new Span<float>(sorted, i + 1, n - i));
-                sorted[i] = value;
+                int at = UpperBound(sorted, 0, n, value);
+                for (int i = n; i > at; i--)
+                    sorted[i] = sorted[i - 1];
+                sorted[at] = value;
                 _count = n + 1;
             }
-            _ring[_next] = value;
-            if (++_next == _ring.Length)
-                _next = 0;
+            ring[next] = value;
+            _next = next + 1 == ring.Length ? 0 : next + 1;
         }
 
-        /// <summary>An index in [0, n) holding <paramref name="value"/>, which the window holds (equal samples are
-        /// interchangeable, so any of them will do).</summary>
-        private static int IndexOf(float[] sorted, int n, float value)
+        // Branch-free halving (the compiler emits a conditional move): the samples of one segment are often
+        // within an ulp of each other, so a branch on the comparison would mispredict half the time.
+
+        /// <summary>The first index in [lo, hi) whose sample is not less than <paramref name="value"/>, or hi.</summary>
+        private static int LowerBound(float[] sorted, int lo, int hi, float value)
         {
-            int lo = 0, hi = n - 1;
-            while (lo < hi)
+            if (lo >= hi)
+                return lo;
+            int b = lo;
+            for (int len = hi - lo; len > 1;)
             {
-                int mid = (lo + hi) >> 1;
-                if (sorted[mid] < value)
-                    lo = mid + 1;
-                else
-                    hi = mid;
+                int half = len >> 1;
+                b = sorted[b + half] < value ? b + half : b;
+                len -= half;
             }
-            return lo;
+            return sorted[b] < value ? b + 1 : b;
         }
 
         /// <summary>The first index in [lo, hi) whose sample is greater than <paramref name="value"/>, or hi.</summary>
         private static int UpperBound(float[] sorted, int lo, int hi, float value)
         {
-            while (lo < hi)
+            if (lo >= hi)
+                return lo;
+            int b = lo;
+            for (int len = hi - lo; len > 1;)
             {
-                int mid = (lo + hi) >> 1;
-                if (sorted[mid] <= value)
-                    lo = mid + 1;
-                else
-                    hi = mid;
+                int half = len >> 1;
+                b = sorted[b + half] <= value ? b + half : b;
+                len -= half;
             }
-            return lo;
+            return sorted[b] <= value ? b + 1 : b;
         }
     }
 }

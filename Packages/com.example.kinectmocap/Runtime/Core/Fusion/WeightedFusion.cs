@@ -369,8 +369,11 @@ namespace KinectMocap
             }
             fused.TrackingId = track.Id;
             fused.IsTracked = true;
-            for (int j = 0; j < Joints; j++)
-                FuseJoint(j, track, fused, index, output);
+            if (_memberViews == 2)
+                FuseTwo(track, fused, index, output);
+            else
+                for (int j = 0; j < Joints; j++)
+                    FuseJoint(j, track, fused, index, output);
             if (_s.StabilizeBoneLengths)
                 track.Stabilizer.Step(fused);
 
@@ -505,6 +508,127 @@ namespace KinectMocap
             fused.States[j] = tracked ? JointTrackingState.Tracked : JointTrackingState.Inferred;
             fused.Confidences[j] = 1f - miss;
             output.SetJointContributors(index, j, mask);
+        }
+
+        /// <summary><see cref="FuseJoint"/> and <see cref="Agree"/> for every joint of a person two sensors see (the
+        /// usual case), with the candidates in locals: the same arithmetic in the same order, so the same result.</summary>
+        private void FuseTwo(FusedTrack track, Body fused, int index, FusedFrame output)
+        {
+            var positions0 = _memberPositions[0];
+            var states0 = _memberStates[0];
+            var confidences0 = _memberConfidences[0];
+            var positions1 = _memberPositions[1];
+            var states1 = _memberStates[1];
+            var confidences1 = _memberConfidences[1];
+            float view0 = _memberWeight[0], distance0 = _memberDistance[0];
+            float view1 = _memberWeight[1], distance1 = _memberDistance[1];
+            uint bit0 = 1u << _memberSensor[0], bit1 = 1u << _memberSensor[1];
+            float inferred = _s.InferredWeight, gate2 = _outlierGate2, scale2 = _agreementScale2;
+            var positions = fused.Positions;
+            var states = fused.States;
+            var confidences = fused.Confidences;
+            for (int j = 0; j < Joints; j++)
+            {
+                // Candidate a is the first valid one in sensor order, b the second.
+                int n = 0;
+                Vector3 xa = default, xb = default;
+                float wa = 0f, ca = 0f, wb = 0f, cb = 0f;
+                bool ta = false, tb = false;
+                uint ka = 0, kb = 0;
+                var state = states0[j];
+                if (state != JointTrackingState.NotTracked && Rotations.IsFinite(positions0[j]))
+                {
+                    ta = state == JointTrackingState.Tracked;
+                    xa = positions0[j];
+                    wa = (ta ? 1f : inferred) * view0 * distance0;
+                    ca = MathF.Min(1f, confidences0[j] * view0);
+                    ka = bit0;
+                    n = 1;
+                }
+                state = states1[j];
+                if (state != JointTrackingState.NotTracked && Rotations.IsFinite(positions1[j]))
+                {
+                    bool t = state == JointTrackingState.Tracked;
+                    float w = (t ? 1f : inferred) * view1 * distance1;
+                    float c = MathF.Min(1f, confidences1[j] * view1);
+                    if (n == 0)
+                    {
+                        xa = positions1[j];
+                        wa = w;
+                        ca = c;
+                        ta = t;
+                        ka = bit1;
+                    }
+                    else
+                    {
+                        xb = positions1[j];
+                        wb = w;
+                        cb = c;
+                        tb = t;
+                        kb = bit1;
+                    }
+                    n++;
+                }
+                if (n == 0)
+                {
+                    positions[j] = track.HasPositions ? track.LastPositions[j] : Vector3.Zero;
+                    states[j] = JointTrackingState.NotTracked;
+                    confidences[j] = 0f;
+                    continue;
+                }
+                if (n == 2)
+                {
+                    var m = wa > wb ? xa : wb > wa ? xb : 0.5f * (xa + xb);
+                    bool heavyB = wb > wa;
+                    float keep = heavyB ? wb : wa, keepConfidence = heavyB ? cb : ca;
+                    float ra = Vector3.DistanceSquared(xa, m), rb = Vector3.DistanceSquared(xb, m);
+                    bool any = !(ra > gate2) || !(rb > gate2);
+                    // 1 / (1 + 0 / scale2) is exactly 1: the candidate that is the median keeps its weight.
+                    float aa = ra > gate2 ? 0f : ra == 0f ? 1f : 1f / (1f + ra / scale2);
+                    float ab = rb > gate2 ? 0f : rb == 0f ? 1f : 1f / (1f + rb / scale2);
+                    wa *= aa;
+                    ca *= aa;
+                    wb *= ab;
+                    cb *= ab;
+                    if (!any)
+                    {
+                        if (heavyB)
+                        {
+                            wb = keep;
+                            cb = 0.25f * keepConfidence;
+                        }
+                        else
+                        {
+                            wa = keep;
+                            ca = 0.25f * keepConfidence;
+                        }
+                    }
+                }
+                var sum = Vector3.Zero;
+                float total = 0f, miss = 1f;
+                bool tracked = false;
+                uint mask = 0;
+                if (wa > 0f)
+                {
+                    sum += xa * wa;
+                    total += wa;
+                    miss *= 1f - ca;
+                    tracked = ta;
+                    mask = ka;
+                }
+                if (wb > 0f)
+                {
+                    sum += xb * wb;
+                    total += wb;
+                    miss *= 1f - cb;
+                    tracked |= tb;
+                    mask |= kb;
+                }
+                positions[j] = sum / total;
+                states[j] = tracked ? JointTrackingState.Tracked : JointTrackingState.Inferred;
+                confidences[j] = 1f - miss;
+                output.SetJointContributors(index, j, mask);
+            }
         }
 
         /// <summary>Scales each candidate's weight (and confidence) by its agreement with the weighted median
