@@ -33,6 +33,53 @@ namespace KinectMocap.Tests
             }
         }
 
+        /// <summary>Streams that stress the in-place replacement: few distinct values (long runs of equals), two values
+        /// alternating (the new sample next to many copies of the oldest), constant stretches, ulp-level neighbours.</summary>
+        [TestCase(0, TestName = "RunningMedian_InPlaceReplacement_MatchesSorting_FewDistinctValues")]
+        [TestCase(1, TestName = "RunningMedian_InPlaceReplacement_MatchesSorting_TwoAlternatingValues")]
+        [TestCase(2, TestName = "RunningMedian_InPlaceReplacement_MatchesSorting_UlpNeighbours")]
+        [TestCase(3, TestName = "RunningMedian_InPlaceReplacement_MatchesSorting_ConstantStretches")]
+        public void RunningMedian_InPlaceReplacement_MatchesSorting(int kind)
+        {
+            var random = new Random(100 + kind);
+            foreach (int window in new[] { 1, 2, 3, 4, 7, 8, 61 })
+            {
+                var median = new RunningMedian(window);
+                var history = new List<float>();
+                float constant = 0.3f;
+                for (int i = 0; i < 3000; i++)
+                {
+                    if (i == 1500)
+                    {
+                        // Clear starts over: the window refills from empty.
+                        median.Clear();
+                        history.Clear();
+                    }
+                    float x;
+                    if (kind == 0)
+                        x = random.Next(4) * 0.25f;
+                    else if (kind == 1)
+                        x = (i & 1) == 0 ? 0.31f : 0.31000003f;
+                    else if (kind == 2)
+                        x = BitConverter.Int32BitsToSingle(BitConverter.SingleToInt32Bits(0.4f) + random.Next(-3, 4));
+                    else
+                    {
+                        if (random.Next(20) == 0)
+                            constant = (float)random.NextDouble();
+                        x = random.Next(3) == 0 ? (float)random.NextDouble() : constant;
+                    }
+                    median.Add(x);
+                    history.Add(x);
+                    var recent = history.GetRange(Math.Max(0, history.Count - window), Math.Min(window, history.Count));
+                    recent.Sort();
+                    int c = recent.Count;
+                    float expected = c % 2 == 1 ? recent[c / 2] : 0.5f * (recent[c / 2 - 1] + recent[c / 2]);
+                    Assert.That(median.Count, Is.EqualTo(c));
+                    Assert.That(median.Median, Is.EqualTo(expected), $"window {window}, sample {i}");
+                }
+            }
+        }
+
         [Test]
         public void SpikyFrame_GetsItsLengthsBack_AndDescendantsMoveWithTheCorrectedJoint()
         {
