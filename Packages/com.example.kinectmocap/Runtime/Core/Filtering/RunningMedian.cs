@@ -40,26 +40,79 @@ namespace KinectMocap
             _count = 0;
         }
 
-        /// <summary>Adds a finite sample, dropping the oldest once the window is full.</summary>
+        /// <summary>Adds a finite sample, dropping the oldest once the window is full. A full window replaces the
+        /// oldest sample in place: the copy of it nearest the new sample's slot goes, and only the samples strictly
+        /// between the two move by one (for independent samples a third of the window on average; none when the
+        /// new sample equals the oldest or a neighbour of it).</summary>
         public void Add(float value)
         {
-            if (_count == _ring.Length)
+            var sorted = _sorted;
+            var ring = _ring;
+            int n = _count;
+            int next = _next;
+            if (n == ring.Length)
             {
-                float oldest = _ring[_next];
-                int at = Array.BinarySearch(_sorted, 0, _count, oldest);
-                Array.Copy(_sorted, at + 1, _sorted, at, _count - at - 1);
-                _count--;
+                float oldest = ring[next];
+                if (value > oldest)
+                {
+                    int at = UpperBound(sorted, 0, n, oldest) - 1;
+                    int to = LowerBound(sorted, at + 1, n, value);
+                    for (int i = at; i < to - 1; i++)
+                        sorted[i] = sorted[i + 1];
+                    sorted[to - 1] = value;
+                }
+                else if (value < oldest)
+                {
+                    int at = LowerBound(sorted, 0, n, oldest);
+                    int from = UpperBound(sorted, 0, at, value);
+                    for (int i = at; i > from; i--)
+                        sorted[i] = sorted[i - 1];
+                    sorted[from] = value;
+                }
             }
-            _ring[_next] = value;
-            _next = (_next + 1) % _ring.Length;
-            int i = _count;
-            while (i > 0 && _sorted[i - 1] > value)
+            else
             {
-                _sorted[i] = _sorted[i - 1];
-                i--;
+                int at = UpperBound(sorted, 0, n, value);
+                for (int i = n; i > at; i--)
+                    sorted[i] = sorted[i - 1];
+                sorted[at] = value;
+                _count = n + 1;
             }
-            _sorted[i] = value;
-            _count++;
+            ring[next] = value;
+            _next = next + 1 == ring.Length ? 0 : next + 1;
+        }
+
+        // Branch-free halving (the compiler emits a conditional move): the samples of one segment are often
+        // within an ulp of each other, so a branch on the comparison would mispredict half the time.
+
+        /// <summary>The first index in [lo, hi) whose sample is not less than <paramref name="value"/>, or hi.</summary>
+        private static int LowerBound(float[] sorted, int lo, int hi, float value)
+        {
+            if (lo >= hi)
+                return lo;
+            int b = lo;
+            for (int len = hi - lo; len > 1;)
+            {
+                int half = len >> 1;
+                b = sorted[b + half] < value ? b + half : b;
+                len -= half;
+            }
+            return sorted[b] < value ? b + 1 : b;
+        }
+
+        /// <summary>The first index in [lo, hi) whose sample is greater than <paramref name="value"/>, or hi.</summary>
+        private static int UpperBound(float[] sorted, int lo, int hi, float value)
+        {
+            if (lo >= hi)
+                return lo;
+            int b = lo;
+            for (int len = hi - lo; len > 1;)
+            {
+                int half = len >> 1;
+                b = sorted[b + half] <= value ? b + half : b;
+                len -= half;
+            }
+            return sorted[b] <= value ? b + 1 : b;
         }
     }
 }
