@@ -24,6 +24,7 @@ namespace KinectMocap
         private readonly int[] _order;
         private readonly Vector3[] _input = new Vector3[Body.MaxJoints];
         private readonly Vector3[] _shift = new Vector3[Body.MaxJoints];
+        private readonly float[] _scale = new float[Body.MaxJoints];
         private ulong _trackingId;
         private bool _hasBody;
 
@@ -82,28 +83,43 @@ namespace KinectMocap
             var order = _order;
             Array.Copy(positions, input, order.Length);
 
-            // One pass, parents first: a segment's median depends only on its own samples, so recording
-            // this frame's length and then reading the median joint by joint equals recording all first.
-            for (int k = 0; k < order.Length; k++)
+            // Pass 1 records each segment's length and keeps its scale (median / length; 1 keeps the offset, -1
+            // leaves the joint alone). A segment's median depends only on its own samples, so any order will do.
+            // No vector is live across the median's call: the calling convention saves no vector registers, and
+            // a 12-byte spill reloaded as 16 bytes stalls store forwarding.
+            var scale = _scale;
+            for (int j = 0; j < parents.Length; j++)
             {
-                int j = order[k];
                 int p = parents[j];
-                shift[j] = Vector3.Zero;
                 var state = states[j];
+                scale[j] = -1f;
                 if (p < 0 || state == JointTrackingState.NotTracked)
                     continue;
                 var offset = input[j] - input[p];
                 float length = offset.Length();
-                var median = _lengths[j]!;
                 if (length > 0f && float.IsFinite(length))
                 {
+                    var median = _lengths[j]!;
                     if (state == JointTrackingState.Tracked && states[p] == JointTrackingState.Tracked)
                         median.Add(length);
-                    if (median.Count > 0)
-                        offset *= median.Median / length;
+                    scale[j] = median.Count > 0 ? median.Median / length : 1f;
                 }
-                else if (!Rotations.IsFinite(offset))
+                else if (Rotations.IsFinite(offset))
+                    scale[j] = 1f;
+            }
+
+            // Pass 2, parents first: each joint at its parent's corrected position plus its scaled offset.
+            for (int k = 0; k < order.Length; k++)
+            {
+                int j = order[k];
+                shift[j] = Vector3.Zero;
+                float s = scale[j];
+                if (s < 0f)
                     continue;
+                int p = parents[j];
+                var offset = input[j] - input[p];
+                if (s != 1f)
+                    offset *= s;
                 var moved = input[p] + shift[p] + offset;
                 shift[j] = moved - input[j];
                 positions[j] = moved;
