@@ -17,8 +17,10 @@ namespace KinectMocap
         /// <summary>Frames a fused person may go unseen before their state (facing, bone lengths) is dropped: 15 (0.5 s).</summary>
         public int TrackMemoryFrames = 15;
 
-        /// <summary>Weight of an Inferred joint against a Tracked one (1). The sensor model gives Inferred joints
-        /// three times the noise, so inverse variance suggests 1/9; 0.15 keeps a little more of them.</summary>
+        /// <summary>Weight of an Inferred joint against a Tracked one (1), in [0, 1]. The sensor model gives Inferred
+        /// joints three times the noise, so inverse variance suggests 1/9; 0.15 keeps a little more of them. It only
+        /// weighs Inferred candidates against Tracked ones: a joint that only Inferred candidates see weighs them as
+        /// if they were Tracked (as any weight above 0 would), so 0 means Tracked candidates outvote them outright.</summary>
         public float InferredWeight = 0.15f;
 
         /// <summary>View weights: a sensor the person faces, one that sees them side-on, one that sees their back.

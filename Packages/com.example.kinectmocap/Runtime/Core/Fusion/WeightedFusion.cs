@@ -456,13 +456,17 @@ namespace KinectMocap
             }
         }
 
+        // State weights: an Inferred candidate weighs InferredWeight against a Tracked one. Among candidates of one
+        // state it cancels out of the weighted mean and median, so it is left out there: with InferredWeight 0 a
+        // joint only Inferred candidates see still has weight (Tracked ones outvote them outright), never 0 / 0.
+
         /// <summary>Below this much evidence either way a sensor keeps last frame's labelling.</summary>
         private const float SwapMargin = 0.25f;
 
         private void FuseJoint(int j, FusedTrack track, Body fused, int index, FusedFrame output)
         {
             int n = 0;
-            float inferred = _s.InferredWeight;
+            bool anyTracked = false;
             for (int m = 0; m < _memberViews; m++)
             {
                 var state = _memberStates[m][j];
@@ -472,9 +476,10 @@ namespace KinectMocap
                 if (!Rotations.IsFinite(x))
                     continue;
                 bool isTracked = state == JointTrackingState.Tracked;
+                anyTracked |= isTracked;
                 float viewWeight = _memberWeight[m];
                 _x[n] = x;
-                _w[n] = (isTracked ? 1f : inferred) * viewWeight * _memberDistance[m];
+                _w[n] = viewWeight * _memberDistance[m];
                 _c[n] = MathF.Min(1f, _memberConfidences[m][j] * viewWeight);
                 _k[n] = _memberSensor[m];
                 _tracked[n] = isTracked;
@@ -486,6 +491,13 @@ namespace KinectMocap
                 fused.States[j] = JointTrackingState.NotTracked;
                 fused.Confidences[j] = 0f;
                 return;
+            }
+            if (anyTracked)
+            {
+                float inferred = _s.InferredWeight;
+                for (int i = 0; i < n; i++)
+                    if (!_tracked[i])
+                        _w[i] *= inferred;
             }
             if (n > 1)
                 Agree(n);
@@ -511,7 +523,9 @@ namespace KinectMocap
         }
 
         /// <summary><see cref="FuseJoint"/> and <see cref="Agree"/> for every joint of a person two sensors see (the
-        /// usual case), with the candidates in locals: the same arithmetic in the same order, so the same result.</summary>
+        /// usual case), with the candidates in locals. Two candidates need one distance: the weighted median is the
+        /// heavier one (which then agrees with itself exactly) or, when they weigh the same, the midpoint, a quarter
+        /// of the squared distance from each. The same rule as the general path, rounded differently.</summary>
         private void FuseTwo(FusedTrack track, Body fused, int index, FusedFrame output)
         {
             var positions0 = _memberPositions[0];
@@ -520,8 +534,8 @@ namespace KinectMocap
             var positions1 = _memberPositions[1];
             var states1 = _memberStates[1];
             var confidences1 = _memberConfidences[1];
-            float view0 = _memberWeight[0], distance0 = _memberDistance[0];
-            float view1 = _memberWeight[1], distance1 = _memberDistance[1];
+            float view0 = _memberWeight[0], weight0 = view0 * _memberDistance[0];
+            float view1 = _memberWeight[1], weight1 = view1 * _memberDistance[1];
             uint bit0 = 1u << _memberSensor[0], bit1 = 1u << _memberSensor[1];
             float inferred = _s.InferredWeight, gate2 = _outlierGate2, scale2 = _agreementScale2;
             var positions = fused.Positions;
@@ -529,105 +543,96 @@ namespace KinectMocap
             var confidences = fused.Confidences;
             for (int j = 0; j < Joints; j++)
             {
-                // Candidate a is the first valid one in sensor order, b the second.
-                int n = 0;
-                Vector3 xa = default, xb = default;
-                float wa = 0f, ca = 0f, wb = 0f, cb = 0f;
-                bool ta = false, tb = false;
-                uint ka = 0, kb = 0;
-                var state = states0[j];
-                if (state != JointTrackingState.NotTracked && Rotations.IsFinite(positions0[j]))
+                var state0 = states0[j];
+                var state1 = states1[j];
+                var x0 = positions0[j];
+                var x1 = positions1[j];
+                bool has0 = state0 != JointTrackingState.NotTracked && Rotations.IsFinite(x0);
+                bool has1 = state1 != JointTrackingState.NotTracked && Rotations.IsFinite(x1);
+                if (!has0 || !has1)
                 {
-                    ta = state == JointTrackingState.Tracked;
-                    xa = positions0[j];
-                    wa = (ta ? 1f : inferred) * view0 * distance0;
-                    ca = MathF.Min(1f, confidences0[j] * view0);
-                    ka = bit0;
-                    n = 1;
-                }
-                state = states1[j];
-                if (state != JointTrackingState.NotTracked && Rotations.IsFinite(positions1[j]))
-                {
-                    bool t = state == JointTrackingState.Tracked;
-                    float w = (t ? 1f : inferred) * view1 * distance1;
-                    float c = MathF.Min(1f, confidences1[j] * view1);
-                    if (n == 0)
+                    // One candidate is its own weighted mean and median, whatever its weight.
+                    if (has0)
                     {
-                        xa = positions1[j];
-                        wa = w;
-                        ca = c;
-                        ta = t;
-                        ka = bit1;
+                        positions[j] = x0;
+                        states[j] = state0;
+                        confidences[j] = MathF.Min(1f, confidences0[j] * view0);
+                        output.SetJointContributors(index, j, bit0);
+                    }
+                    else if (has1)
+                    {
+                        positions[j] = x1;
+                        states[j] = state1;
+                        confidences[j] = MathF.Min(1f, confidences1[j] * view1);
+                        output.SetJointContributors(index, j, bit1);
                     }
                     else
                     {
-                        xb = positions1[j];
-                        wb = w;
-                        cb = c;
-                        tb = t;
-                        kb = bit1;
+                        positions[j] = track.HasPositions ? track.LastPositions[j] : Vector3.Zero;
+                        states[j] = JointTrackingState.NotTracked;
+                        confidences[j] = 0f;
                     }
-                    n++;
-                }
-                if (n == 0)
-                {
-                    positions[j] = track.HasPositions ? track.LastPositions[j] : Vector3.Zero;
-                    states[j] = JointTrackingState.NotTracked;
-                    confidences[j] = 0f;
                     continue;
                 }
-                if (n == 2)
+                bool t0 = state0 == JointTrackingState.Tracked, t1 = state1 == JointTrackingState.Tracked;
+                // The state weight only matters between a Tracked and an Inferred candidate (see State weights, below).
+                float w0 = t0 || !t1 ? weight0 : weight0 * inferred;
+                float w1 = t1 || !t0 ? weight1 : weight1 * inferred;
+                float c0 = MathF.Min(1f, confidences0[j] * view0);
+                float c1 = MathF.Min(1f, confidences1[j] * view1);
+                float d2 = Vector3.DistanceSquared(x0, x1);
+                if (w0 != w1)
                 {
-                    var m = wa > wb ? xa : wb > wa ? xb : 0.5f * (xa + xb);
-                    bool heavyB = wb > wa;
-                    float keep = heavyB ? wb : wa, keepConfidence = heavyB ? cb : ca;
-                    float ra = Vector3.DistanceSquared(xa, m), rb = Vector3.DistanceSquared(xb, m);
-                    bool any = !(ra > gate2) || !(rb > gate2);
-                    // 1 / (1 + 0 / scale2) is exactly 1: the candidate that is the median keeps its weight.
-                    float aa = ra > gate2 ? 0f : ra == 0f ? 1f : 1f / (1f + ra / scale2);
-                    float ab = rb > gate2 ? 0f : rb == 0f ? 1f : 1f / (1f + rb / scale2);
-                    wa *= aa;
-                    ca *= aa;
-                    wb *= ab;
-                    cb *= ab;
-                    if (!any)
+                    // Beyond the gate the lighter one goes; the heavier is the median, so someone always agrees.
+                    float agree = d2 > gate2 ? 0f : scale2 / (scale2 + d2);
+                    if (w1 > w0)
                     {
-                        if (heavyB)
-                        {
-                            wb = keep;
-                            cb = 0.25f * keepConfidence;
-                        }
-                        else
-                        {
-                            wa = keep;
-                            ca = 0.25f * keepConfidence;
-                        }
+                        w0 *= agree;
+                        c0 *= agree;
+                    }
+                    else
+                    {
+                        w1 *= agree;
+                        c1 *= agree;
                     }
                 }
-                var sum = Vector3.Zero;
-                float total = 0f, miss = 1f;
-                bool tracked = false;
-                uint mask = 0;
-                if (wa > 0f)
+                else
                 {
-                    sum += xa * wa;
-                    total += wa;
-                    miss *= 1f - ca;
-                    tracked = ta;
-                    mask = ka;
+                    float r2 = 0.25f * d2;
+                    if (r2 > gate2)
+                    {
+                        // Nobody agrees with anybody: the first stays, with a quarter of its confidence.
+                        w1 = 0f;
+                        c0 *= 0.25f;
+                    }
+                    else
+                    {
+                        float agree = scale2 / (scale2 + r2);
+                        c0 *= agree;
+                        c1 *= agree;
+                    }
                 }
-                if (wb > 0f)
+                if (w1 > 0f && w0 > 0f)
                 {
-                    sum += xb * wb;
-                    total += wb;
-                    miss *= 1f - cb;
-                    tracked |= tb;
-                    mask |= kb;
+                    positions[j] = x0 + (x1 - x0) * (w1 / (w0 + w1));
+                    states[j] = t0 | t1 ? JointTrackingState.Tracked : JointTrackingState.Inferred;
+                    confidences[j] = 1f - (1f - c0) * (1f - c1);
+                    output.SetJointContributors(index, j, bit0 | bit1);
                 }
-                positions[j] = sum / total;
-                states[j] = tracked ? JointTrackingState.Tracked : JointTrackingState.Inferred;
-                confidences[j] = 1f - miss;
-                output.SetJointContributors(index, j, mask);
+                else if (w1 > 0f)
+                {
+                    positions[j] = x1;
+                    states[j] = state1;
+                    confidences[j] = c1;
+                    output.SetJointContributors(index, j, bit1);
+                }
+                else
+                {
+                    positions[j] = x0;
+                    states[j] = state0;
+                    confidences[j] = c0;
+                    output.SetJointContributors(index, j, bit0);
+                }
             }
         }
 
@@ -654,7 +659,8 @@ namespace KinectMocap
                     heaviest = i;
                 float r2 = Vector3.DistanceSquared(_x[i], m);
                 _r2[i] = r2;
-                if (!(r2 > gate2))
+                // A candidate of weight 0 (InferredWeight 0) agreeing would leave nothing to average.
+                if (!(r2 > gate2) && _w[i] > 0f)
                     any = true;
             }
             float keep = _w[heaviest], keepConfidence = _c[heaviest];

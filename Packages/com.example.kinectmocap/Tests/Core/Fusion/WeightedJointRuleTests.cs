@@ -13,20 +13,23 @@ namespace KinectMocap.Tests
             KinectV2Joint.SpineBase, KinectV2Joint.HipLeft, KinectV2Joint.HipRight, KinectV2Joint.ShoulderLeft, KinectV2Joint.ShoulderRight,
         };
 
-        [TestCase(1, TestName = "OneSensor_EachJointIsItsOwnView")]
-        [TestCase(2, TestName = "TwoSensors_EachJointFollowsTheDocumentedWeights")]
-        [TestCase(3, TestName = "ThreeSensors_EachJointFollowsTheDocumentedWeights")]
-        public void EachJoint_FollowsTheDocumentedRule(int sensors)
+        [TestCase(1, 0.15f, TestName = "OneSensor_EachJointIsItsOwnView")]
+        [TestCase(2, 0.15f, TestName = "TwoSensors_EachJointFollowsTheDocumentedWeights")]
+        [TestCase(3, 0.15f, TestName = "ThreeSensors_EachJointFollowsTheDocumentedWeights")]
+        [TestCase(1, 0f, TestName = "OneSensor_InferredWeightZero_InferredJointsStillFused")]
+        [TestCase(2, 0f, TestName = "TwoSensors_InferredWeightZero_OnlyInferredJointsWeighAmongThemselves")]
+        [TestCase(3, 0f, TestName = "ThreeSensors_InferredWeightZero_OnlyInferredJointsWeighAmongThemselves")]
+        public void EachJoint_FollowsTheDocumentedRule(int sensors, float inferredWeight)
         {
             // Sensors at different distances behind one another, all looking along +Z at a person who faces them:
             // every view weight is the front weight 1, the distance weights differ.
             var poses = new RigidPose[sensors];
             for (int k = 0; k < sensors; k++)
                 poses[k] = new RigidPose(new Vector3(0f, 0f, -0.75f * k), Quaternion.Identity);
-            var settings = new FusionSettings { StabilizeBoneLengths = false };
+            var settings = new FusionSettings { StabilizeBoneLengths = false, InferredWeight = inferredWeight };
             var basePose = TestPoses.KinectV2TPose();
             var random = new Random(40 + sensors);
-            int fused2 = 0, rejected = 0;
+            int fused2 = 0, rejected = 0, onlyInferred = 0;
             for (int trial = 0; trial < 300; trial++)
             {
                 var frames = new BodyFrame?[sensors];
@@ -75,12 +78,15 @@ namespace KinectMocap.Tests
                 }
                 for (int j = 0; j < 25; j++)
                 {
-                    Expect(j, sensors, x, state, confidence, distanceWeight, out var position, out double conf, out var fusedState, out uint mask, out int candidates, out bool anyRejected);
+                    Expect(j, sensors, inferredWeight, x, state, confidence, distanceWeight, out var position, out double conf, out var fusedState, out uint mask, out int candidates, out bool anyRejected);
                     if (candidates >= 2)
                         fused2++;
+                    if (fusedState == JointTrackingState.Inferred)
+                        onlyInferred++;
                     if (anyRejected)
                         rejected++;
                     string where = $"trial {trial}, joint {(KinectV2Joint)j}";
+                    Assert.That(Rotations.IsFinite(fused.Positions[j]) && float.IsFinite(fused.Confidences[j]), Is.True, where);
                     Assert.That(fused.States[j], Is.EqualTo(fusedState), where);
                     Assert.That(output.JointContributors(0, j), Is.EqualTo(mask), where);
                     Assert.That(fused.Confidences[j], Is.EqualTo(conf).Within(1e-5), where);
@@ -94,10 +100,12 @@ namespace KinectMocap.Tests
                 Assert.That(fused2, Is.GreaterThan(1000), "joints with several candidates were exercised");
                 Assert.That(rejected, Is.GreaterThan(50), "outliers beyond the gate were exercised");
             }
+            Assert.That(onlyInferred, Is.GreaterThan(100), "joints only Inferred candidates see were exercised");
         }
 
-        /// <summary>fusion.md step 4 with every view weight 1: weight = state × distance × agreement.</summary>
-        private static void Expect(int j, int sensors, Vector3[,] x, JointTrackingState[,] state, float[,] confidence, double[] distanceWeight,
+        /// <summary>fusion.md step 4 with every view weight 1: weight = state × distance × agreement, where the state
+        /// weight is InferredWeight for an Inferred candidate beside a Tracked one and 1 otherwise.</summary>
+        private static void Expect(int j, int sensors, double inferredWeight, Vector3[,] x, JointTrackingState[,] state, float[,] confidence, double[] distanceWeight,
             out Vector3 position, out double conf, out JointTrackingState fusedState, out uint mask, out int n, out bool anyRejected)
         {
             var xs = new Vector3[sensors];
@@ -107,13 +115,16 @@ namespace KinectMocap.Tests
             var k = new int[sensors];
             n = 0;
             anyRejected = false;
+            bool trackedCandidate = false;
+            for (int s = 0; s < sensors; s++)
+                trackedCandidate |= state[s, j] == JointTrackingState.Tracked;
             for (int s = 0; s < sensors; s++)
             {
                 if (state[s, j] == JointTrackingState.NotTracked)
                     continue;
                 xs[n] = x[s, j];
                 tracked[n] = state[s, j] == JointTrackingState.Tracked;
-                w[n] = (tracked[n] ? 1.0 : 0.15) * distanceWeight[s];
+                w[n] = (tracked[n] || !trackedCandidate ? 1.0 : inferredWeight) * distanceWeight[s];
                 c[n] = Math.Min(1.0, confidence[s, j]);
                 k[n] = s;
                 n++;
@@ -137,7 +148,7 @@ namespace KinectMocap.Tests
                 {
                     double r = Vector3.Distance(xs[i], m);
                     double a = r > 0.3 ? 0 : 1 / (1 + (r / 0.05) * (r / 0.05));
-                    anyKept |= r <= 0.3;
+                    anyKept |= r <= 0.3 && w[i] > 0;
                     anyRejected |= r > 0.3;
                     w[i] *= a;
                     c[i] *= a;
