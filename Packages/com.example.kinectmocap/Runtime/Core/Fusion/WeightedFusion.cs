@@ -17,6 +17,8 @@ namespace KinectMocap
         private readonly FusionSettings _s;
         private readonly RigidPose[] _poses;
         private readonly bool[] _poseIsIdentity;
+        // Each pose as a matrix, built once: a matrix moves a point in 9 multiplies, a quaternion in about 30.
+        private readonly Matrix4x4[] _poseMatrix;
         private readonly int _sensors;
         private readonly float _outlierGate2;
         private readonly float _agreementScale2;
@@ -73,8 +75,13 @@ namespace KinectMocap
             _outlierGate2 = settings.OutlierGate * settings.OutlierGate;
             _agreementScale2 = settings.AgreementScale * settings.AgreementScale;
             _poseIsIdentity = new bool[_sensors];
+            _poseMatrix = new Matrix4x4[_sensors];
             for (int k = 0; k < _sensors; k++)
+            {
                 _poseIsIdentity[k] = poses[k].Position == Vector3.Zero && poses[k].Rotation == Quaternion.Identity;
+                _poseMatrix[k] = Matrix4x4.CreateFromQuaternion(poses[k].Rotation);
+                _poseMatrix[k].Translation = poses[k].Position;
+            }
             _views = new Body[_sensors * MaxPerSensor];
             for (int i = 0; i < _views.Length; i++)
                 _views[i] = new Body();
@@ -173,11 +180,11 @@ namespace KinectMocap
                 Array.Copy(from.Positions, view.Positions, Joints);
                 return;
             }
-            var pose = _poses[sensor];
+            var pose = _poseMatrix[sensor];
             var source = from.Positions;
             var into = view.Positions;
             for (int j = 0; j < Joints; j++)
-                into[j] = pose.TransformPoint(source[j]);
+                into[j] = Vector3.Transform(source[j], pose);
         }
 
         /// <summary>SpineBase when seen, else the mean of the joints that are.</summary>
