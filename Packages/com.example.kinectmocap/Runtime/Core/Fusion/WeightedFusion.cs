@@ -29,6 +29,9 @@ namespace KinectMocap
         private readonly bool[] _viewValid;
         private readonly float[] _viewWeight;
         private readonly float[] _viewDistance;
+        // Each view's forward as labelled (before any swap), taken once per frame in Orient.
+        private readonly Vector3[] _viewForward;
+        private readonly bool[] _viewHasForward;
 
         // Clusters: one person as seen by several sensors; member of sensor k at [c * sensors + k].
         private readonly int[] _members;
@@ -89,6 +92,8 @@ namespace KinectMocap
             _viewValid = new bool[_views.Length];
             _viewWeight = new float[_views.Length];
             _viewDistance = new float[_views.Length];
+            _viewForward = new Vector3[_views.Length];
+            _viewHasForward = new bool[_views.Length];
             int maxClusters = _sensors * MaxPerSensor;
             _members = new int[maxClusters * _sensors];
             _centre = new Vector3[maxClusters];
@@ -402,11 +407,17 @@ namespace KinectMocap
         {
             int anchor = NoView;
             Vector3 anchorForward = Vector3.Zero;
-            for (int k = 0; k < _sensors && anchor == NoView; k++)
+            for (int k = 0; k < _sensors; k++)
             {
                 int v = _members[c * _sensors + k];
-                if (v != NoView && _views[v].FaceDetected && ReferenceSpace.TryForward(_views[v], out anchorForward))
+                if (v == NoView)
+                    continue;
+                _viewHasForward[v] = ReferenceSpace.TryForward(_views[v], out _viewForward[v]);
+                if (anchor == NoView && _views[v].FaceDetected && _viewHasForward[v])
+                {
                     anchor = v;
+                    anchorForward = _viewForward[v];
+                }
             }
             if (track.Forward == Vector3.Zero)
             {
@@ -416,8 +427,7 @@ namespace KinectMocap
                         int v = _members[c * _sensors + k];
                         if (v == NoView)
                             continue;
-                        if (!ReferenceSpace.TryForward(_views[v], out anchorForward))
-                            anchorForward = ReferenceSpace.HorizontalDirection(_viewHips[v], _poses[k].Position);
+                        anchorForward = _viewHasForward[v] ? _viewForward[v] : ReferenceSpace.HorizontalDirection(_viewHips[v], _poses[k].Position);
                         anchor = v;
                     }
                 track.Forward = anchorForward;
@@ -445,7 +455,7 @@ namespace KinectMocap
                 float facing = f == Vector3.Zero ? 1f : Vector3.Dot(f, toSensor);
                 // Evidence for the labels as reported (positive) or swapped (negative), each in [-1, 1]: the
                 // labelled forward against the person's, and which labelling sits nearer last frame's joints.
-                float evidence = ReferenceSpace.TryForward(view, out var labelled) ? Vector3.Dot(labelled, f) : -facing;
+                float evidence = _viewHasForward[v] ? Vector3.Dot(_viewForward[v], f) : -facing;
                 if (track.HasPositions)
                     evidence += SideContinuity.Evidence(view, track.LastPositions);
                 bool swap = evidence < -SwapMargin || (evidence <= SwapMargin && track.Swapped[k]);
