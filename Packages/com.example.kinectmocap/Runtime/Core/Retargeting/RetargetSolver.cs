@@ -5,6 +5,7 @@
 using System;
 using System.Collections.Generic;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace KinectMocap
 {
@@ -299,98 +300,124 @@ namespace KinectMocap
             b.World = Quaternion.Normalize(frame * local);
         }
 
+        // One small method per mode rather than one switch holding every mode's locals: the common
+        // MinimalSwing bones then pay for neither a large stack frame to clear nor the other modes' spills.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private bool TrySolve(RetargetBone b, Quaternion frame, out Quaternion world)
+        {
+            switch (b.Mode)
+            {
+                case BoneSolveMode.MinimalSwing: return TrySwing(b, frame, out world);
+                case BoneSolveMode.AimWithBend: return TryLimb(b, frame, out world);
+                case BoneSolveMode.Hand: return TryHand(b, frame, out world);
+                case BoneSolveMode.AimWithSecondary: return TrySpine(b, frame, out world);
+                case BoneSolveMode.Hips: return TryHips(b, out world);
+                default:
+                    world = default;
+                    return false;
+            }
+        }
+
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private bool TryHips(RetargetBone b, out Quaternion world)
         {
             world = default;
             var p = _p;
-            switch (b.Mode)
+            if (!Has(KinectV2Joint.HipLeft) || !Has(KinectV2Joint.HipRight) || !Has(b.End) || !Has(KinectV2Joint.SpineBase))
+                return false;
+            var hipLine = p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight];
+            var up = p[(int)b.End] - p[(int)KinectV2Joint.SpineBase];
+            if (!b.HasPair || !Rotations.TryFromFrame(hipLine, up, out var target))
+                return false;
+            world = target * b.PairToWorld;
+            return true;
+        }
+
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private bool TrySpine(RetargetBone b, Quaternion frame, out Quaternion world)
+        {
+            world = default;
+            if (!TryAim(b, frame, out var u))
+                return false;
+            if (b.HasPair && TrySecondary(b, out var s) && Rotations.TryFromFrame(u, s, out var target))
+                world = target * b.PairToWorld;
+            else
+                world = MinimalSwing(b, frame, u);
+            return true;
+        }
+
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private bool TryLimb(RetargetBone b, Quaternion frame, out Quaternion world)
+        {
+            world = default;
+            var p = _p;
+            if (!TryAim(b, frame, out var u))
+                return false;
+            float weight = 0f;
+            Quaternion bent = default;
+            if (Has(b.BendEnd))
             {
-                case BoneSolveMode.Hips:
+                var next = p[(int)b.BendEnd] - p[(int)b.End];
+                // The bend exceeds an angle a where u.next < cos(a) |u| |next|; the angle itself
+                // is needed only inside the 3..10 degree blend.
+                float c = Vector3.Dot(u, next), ln = next.LengthSquared(), lun = ln * u.LengthSquared();
+                bool beyondStraight = ln > Rotations.MinLengthSquared && (c <= 0f || c * c < CosStraightSquared * lun);
+                if (beyondStraight && b.HasPair && Rotations.TryFromFrame(u, next, out var bd))
                 {
-                    if (!Has(KinectV2Joint.HipLeft) || !Has(KinectV2Joint.HipRight) || !Has(b.End) || !Has(KinectV2Joint.SpineBase))
-                        return false;
-                    var hipLine = p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight];
-                    var up = p[(int)b.End] - p[(int)KinectV2Joint.SpineBase];
-                    if (!b.HasPair || !Rotations.TryFromFrame(hipLine, up, out var target))
-                        return false;
-                    world = target * b.PairToWorld;
-                    return true;
-                }
-                case BoneSolveMode.AimWithSecondary:
-                {
-                    if (!TryAim(b, frame, out var u))
-                        return false;
-                    if (b.HasPair && TrySecondary(b, out var s) && Rotations.TryFromFrame(u, s, out var target))
-                        world = target * b.PairToWorld;
+                    bent = bd * b.PairToWorld;
+                    if (c <= 0f || c * c < CosBentSquared * lun)
+                        weight = 1f;
                     else
-                        world = MinimalSwing(b, frame, u);
-                    return true;
-                }
-                case BoneSolveMode.AimWithBend:
-                {
-                    if (!TryAim(b, frame, out var u))
-                        return false;
-                    float weight = 0f;
-                    Quaternion bent = default;
-                    if (Has(b.BendEnd))
                     {
-                        var next = p[(int)b.BendEnd] - p[(int)b.End];
-                        // The bend exceeds an angle a where u.next < cos(a) |u| |next|; the angle itself
-                        // is needed only inside the 3..10 degree blend.
-                        float c = Vector3.Dot(u, next), ln = next.LengthSquared(), lun = ln * u.LengthSquared();
-                        bool beyondStraight = ln > Rotations.MinLengthSquared && (c <= 0f || c * c < CosStraightSquared * lun);
-                        if (beyondStraight && b.HasPair && Rotations.TryFromFrame(u, next, out var bd))
-                        {
-                            bent = bd * b.PairToWorld;
-                            if (c <= 0f || c * c < CosBentSquared * lun)
-                                weight = 1f;
-                            else
-                            {
-                                float angle = Rotations.Angle(u, next);
-                                float t = Math.Min(1f, Math.Max(0f, (angle - StraightBelow) / (BentFrom - StraightBelow)));
-                                weight = t * t * (3f - 2f * t);
-                            }
-                        }
+                        float angle = Rotations.Angle(u, next);
+                        float t = Math.Min(1f, Math.Max(0f, (angle - StraightBelow) / (BentFrom - StraightBelow)));
+                        weight = t * t * (3f - 2f * t);
                     }
-                    if (weight >= 1f)
-                    {
-                        world = bent;
-                        return true;
-                    }
-                    // Fallback when the limb is straight: legs take the foot's direction, arms carry over.
-                    Quaternion fallback;
-                    if (b.HasFootPair && TryFootSecondary(b, out var foot) && Rotations.TryFromFrame(u, foot, out var fd))
-                        fallback = fd * b.FootPairToWorld;
-                    else if (b.HasLast)
-                        fallback = Quaternion.Normalize(Rotations.FromTo(Rotations.Rotate(b.EndLocal, b.LastWorld), u) * b.LastWorld);
-                    else
-                        fallback = Rotations.FromTo(b.EndRest, u) * b.RestWorld;
-                    world = weight <= 0f ? fallback
-                        : Quaternion.Normalize(Quaternion.Slerp(fallback, Rotations.SameHemisphere(bent, fallback), weight));
-                    return true;
                 }
-                case BoneSolveMode.MinimalSwing:
-                {
-                    if (!TryAim(b, frame, out var u))
-                        return false;
-                    world = MinimalSwing(b, frame, u);
-                    if (b.TwistFromHand >= 0)
-                        world = TakeHandTwist(b, _bones[b.TwistFromHand], world);
-                    return true;
-                }
-                case BoneSolveMode.Hand:
-                {
-                    if (!TryAim(b, frame, out var u))
-                        return false;
-                    if (TryHandFrame(b, u, out var hand))
-                        world = hand;
-                    else
-                        world = MinimalSwing(b, frame, u);
-                    return true;
-                }
-                default:
-                    return false;
             }
+            if (weight >= 1f)
+            {
+                world = bent;
+                return true;
+            }
+            // Fallback when the limb is straight: legs take the foot's direction, arms carry over.
+            Quaternion fallback;
+            if (b.HasFootPair && TryFootSecondary(b, out var foot) && Rotations.TryFromFrame(u, foot, out var fd))
+                fallback = fd * b.FootPairToWorld;
+            else if (b.HasLast)
+                fallback = Quaternion.Normalize(Rotations.FromTo(Rotations.Rotate(b.EndLocal, b.LastWorld), u) * b.LastWorld);
+            else
+                fallback = Rotations.FromTo(b.EndRest, u) * b.RestWorld;
+            world = weight <= 0f ? fallback
+                : Quaternion.Normalize(Quaternion.Slerp(fallback, Rotations.SameHemisphere(bent, fallback), weight));
+            return true;
+        }
+
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        private bool TrySwing(RetargetBone b, Quaternion frame, out Quaternion world)
+        {
+            if (!TryAim(b, frame, out var u))
+            {
+                world = default;
+                return false;
+            }
+            world = MinimalSwing(b, frame, u);
+            if (b.TwistFromHand >= 0)
+                world = TakeHandTwist(b, _bones[b.TwistFromHand], world);
+            return true;
+        }
+
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private bool TryHand(RetargetBone b, Quaternion frame, out Quaternion world)
+        {
+            if (!TryAim(b, frame, out var u))
+            {
+                world = default;
+                return false;
+            }
+            if (!TryHandFrame(b, u, out world))
+                world = MinimalSwing(b, frame, u);
+            return true;
         }
 
         /// <summary>The world direction (not unit length: every use is scale-free) the bone's End point
@@ -398,6 +425,7 @@ namespace KinectMocap
         /// tracked one. Where the segment starts at an ancestor's point (spine, clavicles), the
         /// ancestor's part of the vector is already fixed and only the bone's part can turn: solve
         /// |a + L u| along d for the unit u.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private bool TryAim(RetargetBone b, Quaternion frame, out Vector3 u)
         {
             u = default;
