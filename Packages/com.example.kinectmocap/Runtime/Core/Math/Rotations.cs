@@ -36,6 +36,28 @@ namespace KinectMocap
             return FromToPrecise(from, to);
         }
 
+        /// <summary>FromTo for a <paramref name="from"/> whose length is known (a rest vector turned by
+        /// unit rotations): |f x t, |f||t| + f.t|² = 2 |f||t| (|f||t| + f.t), so the normalisation
+        /// needs no four-component dot product and |f| no square root. Same result as FromTo to float
+        /// rounding; the cases FromTo sends to its double path go there too.</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        internal static Quaternion FromTo(Vector3 from, float fromLength, Vector3 to)
+        {
+            float lt = to.LengthSquared();
+            if (fromLength > 1e-3f && fromLength < 1e15f && lt > 1e-6f && lt < 1e30f)
+            {
+                float l = fromLength * MathF.Sqrt(lt);
+                float d = Vector3.Dot(from, to);
+                if (d > -0.9f * l)
+                {
+                    float w = l + d;
+                    float inv = 1f / MathF.Sqrt(2f * l * w);
+                    return new Quaternion(Vector3.Cross(from, to) * inv, w * inv);
+                }
+            }
+            return FromToPrecise(from, to);
+        }
+
         /// <summary>FromTo in double, for tiny, huge and nearly opposite directions; kept out of line so
         /// the float path stays small enough to inline.</summary>
         [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.NoInlining)]
@@ -180,8 +202,8 @@ namespace KinectMocap
                 float ls = sp.LengthSquared();
                 if (ls > 1e-6f * lb)
                 {
-                    var a = primary / MathF.Sqrt(lp);
-                    var sv = sp / MathF.Sqrt(ls);
+                    var a = primary * (1f / MathF.Sqrt(lp));
+                    var sv = sp * (1f / MathF.Sqrt(ls));
                     var c = Vector3.Cross(a, sv);
                     rotation = FromMatrixFloat(a.X, sv.X, c.X, a.Y, sv.Y, c.Y, a.Z, sv.Z, c.Z);
                     return true;
@@ -192,18 +214,34 @@ namespace KinectMocap
 
         private static Quaternion FromMatrixFloat(float m00, float m01, float m02, float m10, float m11, float m12, float m20, float m21, float m22)
         {
-            // Shepperd's method, each branch scaled by 4|largest component| as in FromMatrix.
+            // Shepperd's method, each branch scaled by 4|largest component| as in FromMatrix. The
+            // matrix is orthonormal to float rounding, so that component is sqrt(k)/2 for the branch's
+            // k = 1 + (signed diagonal sum) and the scale 2 sqrt(k) is known before the products: no
+            // four-component normalisation on the way out.
             float trace = m00 + m11 + m22;
+            float k;
             Quaternion q;
             if (trace > 0f)
-                q = new Quaternion(m21 - m12, m02 - m20, m10 - m01, trace + 1f);
+            {
+                k = trace + 1f;
+                q = new Quaternion(m21 - m12, m02 - m20, m10 - m01, k);
+            }
             else if (m00 > m11 && m00 > m22)
-                q = new Quaternion(1f + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12);
+            {
+                k = 1f + m00 - m11 - m22;
+                q = new Quaternion(k, m01 + m10, m02 + m20, m21 - m12);
+            }
             else if (m11 > m22)
-                q = new Quaternion(m01 + m10, 1f + m11 - m00 - m22, m12 + m21, m02 - m20);
+            {
+                k = 1f + m11 - m00 - m22;
+                q = new Quaternion(m01 + m10, k, m12 + m21, m02 - m20);
+            }
             else
-                q = new Quaternion(m02 + m20, m12 + m21, 1f + m22 - m00 - m11, m10 - m01);
-            return Quaternion.Normalize(q);
+            {
+                k = 1f + m22 - m00 - m11;
+                q = new Quaternion(m02 + m20, m12 + m21, k, m10 - m01);
+            }
+            return q * (0.5f / MathF.Sqrt(k));
         }
 
         [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.NoInlining)]

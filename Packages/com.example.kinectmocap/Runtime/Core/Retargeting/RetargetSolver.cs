@@ -385,9 +385,9 @@ namespace KinectMocap
             if (b.HasFootPair && TryFootSecondary(b, out var foot) && Rotations.TryFromFrame(u, foot, out var fd))
                 fallback = fd * b.FootPairToWorld;
             else if (b.HasLast)
-                fallback = Quaternion.Normalize(Rotations.FromTo(Rotations.Rotate(b.EndLocal, b.LastWorld), u) * b.LastWorld);
+                fallback = Quaternion.Normalize(Rotations.FromTo(Rotations.Rotate(b.EndLocal, b.LastWorld), b.EndLength, u) * b.LastWorld);
             else
-                fallback = Rotations.FromTo(b.EndRest, u) * b.RestWorld;
+                fallback = Rotations.FromTo(b.EndRest, b.EndLength, u) * b.RestWorld;
             world = weight <= 0f ? fallback
                 : Quaternion.Normalize(Quaternion.Slerp(fallback, Rotations.SameHemisphere(bent, fallback), weight));
             return true;
@@ -457,7 +457,7 @@ namespace KinectMocap
         private static Quaternion MinimalSwing(RetargetBone b, Quaternion frame, Vector3 u)
         {
             var carried = frame * b.BaseLocal;
-            return Rotations.FromTo(Rotations.Rotate(b.EndLocal, carried), u) * carried;
+            return Rotations.FromTo(Rotations.Rotate(b.EndLocal, carried), b.EndLength, u) * carried;
         }
 
         private bool TrySecondary(RetargetBone b, out Vector3 s)
