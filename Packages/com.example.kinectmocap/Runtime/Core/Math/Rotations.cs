@@ -43,11 +43,11 @@ namespace KinectMocap
         [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
         internal static Quaternion FromTo(Vector3 from, float fromLength, Vector3 to)
         {
-            float lt = to.LengthSquared();
+            float lt = Dot(to, to);
             if (fromLength > 1e-3f && fromLength < 1e15f && lt > 1e-6f && lt < 1e30f)
             {
                 float l = fromLength * MathF.Sqrt(lt);
-                float d = Vector3.Dot(from, to);
+                float d = Dot(from, to);
                 if (d > -0.9f * l)
                 {
                     float w = l + d;
@@ -99,6 +99,16 @@ namespace KinectMocap
             double half = 0.5 * Math.Atan2(s, d);
             double sh = Math.Sin(half);
             return ToUnitQuaternion(cx * sh, cy * sh, cz * sh, Math.Cos(half));
+        }
+
+        /// <summary>Vector3.Dot as a product and two scalar adds: the dpps instruction Vector3.Dot
+        /// becomes is several times slower on some x64 cores (8 micro-ops, ~15 cycles on Zen 1), and
+        /// the solver's chains are made of dot products. Equal to Vector3.Dot to float rounding.</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        internal static float Dot(Vector3 a, Vector3 b)
+        {
+            var m = a * b;
+            return m.X + m.Y + m.Z;
         }
 
         /// <summary>Vector3.Transform(v, q) for a unit q in two cross products instead of two quaternion
@@ -193,13 +203,13 @@ namespace KinectMocap
         {
             // Float for the common case: both at least 1 mm long and more than 1 mrad apart, where
             // float keeps ~1e-6 rad; the rest goes to the double path with its finer thresholds.
-            float lp = primary.LengthSquared(), lb = secondary.LengthSquared();
+            float lp = Dot(primary, primary), lb = Dot(secondary, secondary);
             if (lp > 1e-6f && lb > 1e-6f && lp < 1e30f && lb < 1e30f)
             {
                 // The secondary's part perpendicular to the raw primary needs no square root, so the
                 // two axes' normalisations do not wait on each other.
-                var sp = secondary - primary * (Vector3.Dot(primary, secondary) / lp);
-                float ls = sp.LengthSquared();
+                var sp = secondary - primary * (Dot(primary, secondary) / lp);
+                float ls = Dot(sp, sp);
                 if (ls > 1e-6f * lb)
                 {
                     var a = primary * (1f / MathF.Sqrt(lp));

@@ -66,7 +66,6 @@ namespace KinectMocap
 
         // Per-frame state.
         public Quaternion World;
-        public Quaternion Local;
         public Vector3 Position;
         public Quaternion LastWorld;
         public bool HasLast;

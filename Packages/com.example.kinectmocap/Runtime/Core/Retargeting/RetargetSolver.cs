@@ -192,14 +192,28 @@ namespace KinectMocap
             bool valid = Has(KinectV2Joint.SpineBase);
             var hips = valid ? RootPosition() : _lastHips;
             var bones = _bones;
+            var locals = pose.LocalRotations;
+            var worlds = pose.WorldRotations;
+            var confidence = pose.Confidence;
             for (int i = 0; i < bones.Length; i++)
-                SolveBone(bones[i], dt, hips);
+                SolveBone(bones[i], dt, hips, locals, worlds, confidence);
 
             float shift = valid && _options.Grounding ? GroundingShift() : 0f;
             // Every bone hangs from the hips, so moving the hips moves them all alike.
             hips.Y += shift;
             _lastHips = hips;
-            Write(pose, valid, shift);
+            pose.IsValid = valid;
+            var positions = pose.WorldPositions;
+            for (int i = 0; i < bones.Length; i++)
+            {
+                var b = bones[i];
+                // Shifted in a register: adding to a stored Y and reading the vector back would stall
+                // on store forwarding.
+                var position = b.Position;
+                position.Y += shift;
+                positions[(int)b.Bone] = position;
+            }
+            pose.HipsPosition = bones.Length > 0 ? hips : Vector3.Zero;
             return valid;
         }
 
@@ -223,7 +237,9 @@ namespace KinectMocap
             }
         }
 
-        private void SolveBone(RetargetBone b, float dt, Vector3 hips)
+        /// <summary>Solves one bone (its parent solved already) and writes its rotations and confidence
+        /// into the pose's arrays, indexed by HumanBone.</summary>
+        private void SolveBone(RetargetBone b, float dt, Vector3 hips, Quaternion[] locals, Quaternion[] worlds, float[] confidence)
         {
             Quaternion frame;
             if (b.Parent >= 0)
@@ -238,8 +254,8 @@ namespace KinectMocap
                 frame = b.Chain;
                 b.Position = hips;
             }
-            var avatar = Avatar;
-            bool driven = b.Mode != BoneSolveMode.Rest && avatar.IsTracked(b.Bone);
+            int h = (int)b.Bone;
+            bool driven = b.Mode != BoneSolveMode.Rest && Avatar.IsTracked(b.Bone);
             bool ok = false;
             Quaternion world = default;
             if (driven)
@@ -253,29 +269,45 @@ namespace KinectMocap
                     ok = TrySolve(b, frame, out world);
             }
             b.HasPendingHand = false;
-
-            var axis = avatar.GetAxisOverride(b.Bone);
-            Quaternion local;
-            if (ok)
+            if (ok && Avatar.GetAxisOverride(b.Bone).IsNone)
             {
                 // Every solved world rotation is a product of unit quaternions made this frame, unit to
                 // within a few float ulps per level (~1e-6 at the hands), so neither it nor the local
                 // rotation is normalised again: a normalisation's latency would sit on the chain from
                 // the hips to the hands. Only rotations carried over from earlier frames are normalised.
+                // frame * conj(frame) * world is world: take it as solved, so the children's frames wait
+                // on one product less; the local rotation is then off the parent-to-child critical path.
+                var local = Quaternion.Conjugate(frame) * world;
+                b.LastGoodLocal = local;
+                b.HasGood = true;
+                b.LostSeconds = 0f;
+                b.LastWorld = world;
+                b.HasLast = true;
+                b.World = world;
+                locals[h] = local;
+                worlds[h] = world;
+                var c = _confidences;
+                confidence[h] = MathF.Min(c[(int)b.Start], c[(int)b.End]);
+                return;
+            }
+            HoldOrRest(b, dt, frame, ok, driven, world, locals, worlds, confidence);
+        }
+
+        /// <summary>The rarer cases, kept out of the per-bone loop: a lost or untracked bone holds, eases
+        /// or keeps its base rotation; a solved bone with an axis override takes it on its local rotation.</summary>
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private void HoldOrRest(RetargetBone b, float dt, Quaternion frame, bool ok, bool driven, Quaternion world,
+            Quaternion[] locals, Quaternion[] worlds, float[] confidence)
+        {
+            Quaternion local;
+            if (ok)
+            {
                 local = Quaternion.Conjugate(frame) * world;
                 b.LastGoodLocal = local;
                 b.HasGood = true;
                 b.LostSeconds = 0f;
                 b.LastWorld = world;
                 b.HasLast = true;
-                if (axis.IsNone)
-                {
-                    // frame * conj(frame) * world is world: take it as solved, so the children's frames
-                    // wait on one product less; the local rotation is then off the parent-to-child critical path.
-                    b.Local = local;
-                    b.World = world;
-                    return;
-                }
             }
             else if (driven && b.HasGood)
             {
@@ -294,10 +326,17 @@ namespace KinectMocap
             else
                 local = b.BaseLocal;
 
+            var axis = Avatar.GetAxisOverride(b.Bone);
             if (!axis.IsNone)
                 local *= axis.ToQuaternion();
-            b.Local = local;
+            int h = (int)b.Bone;
             b.World = Quaternion.Normalize(frame * local);
+            locals[h] = local;
+            worlds[h] = b.World;
+            var c = _confidences;
+            confidence[h] = b.Mode == BoneSolveMode.Rest || b.LostSeconds > 0f || !b.HasGood
+                ? 0f
+                : MathF.Min(c[(int)b.Start], c[(int)b.End]);
         }
 
         // One small method per mode rather than one switch holding every mode's locals: the common
@@ -360,7 +399,7 @@ namespace KinectMocap
                 var next = p[(int)b.BendEnd] - p[(int)b.End];
                 // The bend exceeds an angle a where u.next < cos(a) |u| |next|; the angle itself
                 // is needed only inside the 3..10 degree blend.
-                float c = Vector3.Dot(u, next), ln = next.LengthSquared(), lun = ln * u.LengthSquared();
+                float c = Rotations.Dot(u, next), ln = Rotations.Dot(next, next), lun = ln * Rotations.Dot(u, u);
                 bool beyondStraight = ln > Rotations.MinLengthSquared && (c <= 0f || c * c < CosStraightSquared * lun);
                 if (beyondStraight && b.HasPair && Rotations.TryFromFrame(u, next, out var bd))
                 {
@@ -432,7 +471,7 @@ namespace KinectMocap
             if (!Has(b.Start) || !Has(b.End))
                 return false;
             var d = _p[(int)b.End] - _p[(int)b.Start];
-            float ld = d.LengthSquared();
+            float ld = Rotations.Dot(d, d);
             if (!(ld > Rotations.MinLengthSquared))
                 return false;
             if (!b.HasStartOffset)
@@ -442,15 +481,15 @@ namespace KinectMocap
             }
             d /= MathF.Sqrt(ld);
             var a = Rotations.Rotate(b.StartToOriginLocal, frame);
-            float da = Vector3.Dot(d, a);
-            float disc = da * da - a.LengthSquared() + b.EndLength * b.EndLength;
+            float da = Rotations.Dot(d, a);
+            float disc = da * da - Rotations.Dot(a, a) + b.EndLength * b.EndLength;
             if (disc < 0f)
             {
                 u = d;
                 return true;
             }
             var v = d * (da + MathF.Sqrt(disc)) - a;
-            u = v.LengthSquared() > Rotations.MinLengthSquared ? v : d;
+            u = Rotations.Dot(v, v) > Rotations.MinLengthSquared ? v : d;
             return true;
         }
 
@@ -623,30 +662,6 @@ namespace KinectMocap
                     lowest = MathF.Min(lowest, _bones[bi].Position.Y);
             }
             return lowest == float.MaxValue ? 0f : target - lowest;
-        }
-
-        private void Write(HumanoidPose pose, bool valid, float shift)
-        {
-            pose.IsValid = valid;
-            var confidences = _confidences;
-            var bones = _bones;
-            for (int i = 0; i < bones.Length; i++)
-            {
-                var b = bones[i];
-                int h = (int)b.Bone;
-                // Shifted in a register: adding to the stored Y and reading the vector back would stall
-                // on store forwarding.
-                var position = b.Position;
-                position.Y += shift;
-                b.Position = position;
-                pose.LocalRotations[h] = b.Local;
-                pose.WorldRotations[h] = b.World;
-                pose.WorldPositions[h] = position;
-                pose.Confidence[h] = b.Mode == BoneSolveMode.Rest || b.LostSeconds > 0f || !b.HasGood
-                    ? 0f
-                    : MathF.Min(confidences[(int)b.Start], confidences[(int)b.End]);
-            }
-            pose.HipsPosition = bones.Length > 0 ? bones[0].Position : Vector3.Zero;
         }
 
         private bool Has(KinectV2Joint k) => _st[(int)k] != JointTrackingState.NotTracked;
