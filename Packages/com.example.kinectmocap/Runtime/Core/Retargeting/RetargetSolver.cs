@@ -290,6 +290,18 @@ namespace KinectMocap
                 confidence[h] = MathF.Min(c[(int)b.Start], c[(int)b.End]);
                 return;
             }
+            if (b.Mode == BoneSolveMode.Rest && Avatar.GetAxisOverride(b.Bone).IsNone)
+            {
+                // A bone the sensor does not drive (upper chest, toes) carries its base rotation; the
+                // product of two unit rotations needs no normalisation on the way to the children.
+                var rest = b.BaseLocal;
+                world = frame * rest;
+                b.World = world;
+                locals[h] = rest;
+                worlds[h] = world;
+                confidence[h] = 0f;
+                return;
+            }
             HoldOrRest(b, dt, frame, ok, driven, world, locals, worlds, confidence);
         }
 
