@@ -81,6 +81,7 @@ namespace KinectMocap
             var positions = body.Positions;
             var states = body.States;
             var orientations = body.Orientations;
+            float cachedStep = float.NaN, cachedCutoff = float.NaN, cachedInverse = 0f, cachedAlpha = 0f;
             for (int j = 0; j < _jointSet.Count; j++)
             {
                 var state = states[j];
@@ -98,6 +99,22 @@ namespace KinectMocap
                     }
                     if (dtValid && _positions[j].IsInitialized)
                         _positionGap[j] += dt;
+                }
+                else if (dtValid && _positions[j].IsInitialized)
+                {
+                    float step = dt + _positionGap[j];
+                    _positionGap[j] = 0f;
+                    ref readonly var p = ref state == JointTrackingState.Tracked ? ref _tracked[j] : ref _inferred[j];
+                    // 1/dt and the derivative's α are the same for every joint of a frame that has no
+                    // gap behind it and shares the derivative cutoff: computed once, not per joint.
+                    if (step != cachedStep || p.DerivativeCutoff != cachedCutoff)
+                    {
+                        cachedStep = step;
+                        cachedCutoff = p.DerivativeCutoff;
+                        cachedInverse = 1f / step;
+                        cachedAlpha = OneEuroFilter.Alpha(p.DerivativeCutoff, step);
+                    }
+                    positions[j] = _positions[j].StepInitialized(positions[j], step, cachedInverse, cachedAlpha, p);
                 }
                 else
                 {

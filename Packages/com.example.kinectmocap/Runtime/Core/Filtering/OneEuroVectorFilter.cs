@@ -38,9 +38,17 @@ namespace KinectMocap
             }
             if (!(dt > 0f) || float.IsInfinity(dt))
                 return _value;
-            var velocity = (x - _value) / dt;
-            var derivative = _derivative + OneEuroFilter.Alpha(parameters.DerivativeCutoff, dt) * (velocity - _derivative);
-            float alpha = OneEuroFilter.Alpha(parameters.MinCutoff + parameters.Beta * derivative.Length(), dt);
+            return StepInitialized(x, dt, 1f / dt, OneEuroFilter.Alpha(parameters.DerivativeCutoff, dt), parameters);
+        }
+
+        /// <summary>Step for an initialized filter, a finite sample and a positive finite dt, with the
+        /// per-frame constants 1/dt and the derivative's α (the same for every joint stepped over the
+        /// same dt with the same derivative cutoff) computed by the caller.</summary>
+        internal Vector3 StepInitialized(Vector3 x, float dt, float inverseDt, float derivativeAlpha, in OneEuroParameters parameters)
+        {
+            var velocity = (x - _value) * inverseDt;
+            var derivative = _derivative + derivativeAlpha * (velocity - _derivative);
+            float alpha = OneEuroFilter.Alpha(parameters.MinCutoff + parameters.Beta * MathF.Sqrt(Rotations.Dot(derivative, derivative)), dt);
             var value = alpha >= 1f ? x : _value + alpha * (x - _value);
             if (!Rotations.IsFinite(value) || !Rotations.IsFinite(derivative))
             {
