@@ -22,6 +22,15 @@ namespace KinectMocap
         private readonly OneEuroParameters[] _inferred = new OneEuroParameters[Body.MaxJoints];
         private OneEuroParameters _orientationTracked;
         private OneEuroParameters _orientationInferred;
+        // Per-frame scratch for the joints on the common path (filter started, usable sample, valid
+        // dt): their cutoffs' square roots and α divisions run as vectors, several joints at a time.
+        private readonly bool[] _pending = new bool[Body.MaxJoints];
+        private readonly Vector3[] _derivative = new Vector3[Body.MaxJoints];
+        private readonly float[] _speedSquared = new float[Body.MaxJoints];
+        private readonly float[] _minCutoff = new float[Body.MaxJoints];
+        private readonly float[] _beta = new float[Body.MaxJoints];
+        private readonly float[] _step = new float[Body.MaxJoints];
+        private readonly float[] _alpha = new float[Body.MaxJoints];
         private ulong _trackingId;
         private bool _hasBody;
 
@@ -82,9 +91,12 @@ namespace KinectMocap
             var states = body.States;
             var orientations = body.Orientations;
             float cachedStep = float.NaN, cachedCutoff = float.NaN, cachedInverse = 0f, cachedAlpha = 0f;
-            for (int j = 0; j < _jointSet.Count; j++)
+            bool pending = false;
+            int count = _jointSet.Count;
+            for (int j = 0; j < count; j++)
             {
                 var state = states[j];
+                _pending[j] = false;
                 bool usable = state != JointTrackingState.NotTracked && Rotations.IsFinite(positions[j]);
                 if (!usable)
                 {
@@ -114,7 +126,15 @@ namespace KinectMocap
                         cachedInverse = 1f / step;
                         cachedAlpha = OneEuroFilter.Alpha(p.DerivativeCutoff, step);
                     }
-                    positions[j] = _positions[j].StepInitialized(positions[j], step, cachedInverse, cachedAlpha, p);
+                    // The cutoff's square root and the α's division wait for the vector pass below.
+                    var derivative = _positions[j].SmoothedDerivative(positions[j], cachedInverse, cachedAlpha);
+                    _derivative[j] = derivative;
+                    _speedSquared[j] = Rotations.Dot(derivative, derivative);
+                    _minCutoff[j] = p.MinCutoff;
+                    _beta[j] = p.Beta;
+                    _step[j] = step;
+                    _pending[j] = true;
+                    pending = true;
                 }
                 else
                 {
@@ -148,6 +168,35 @@ namespace KinectMocap
                     _orientationGap[j] = 0f;
                 orientations[j] = _orientations[j].Step(q, rotationStep, state == JointTrackingState.Tracked ? _orientationTracked : _orientationInferred);
             }
+            if (!pending)
+                return;
+            PendingAlphas(count);
+            for (int j = 0; j < count; j++)
+                if (_pending[j])
+                    positions[j] = _positions[j].Commit(positions[j], _derivative[j], _alpha[j]);
+        }
+
+        /// <summary>OneEuroFilter.Alpha(min + β·sqrt(speed²), step) for joints 0..count-1, the same
+        /// operations in the same order as the scalar path (so the same bits), Vector&lt;float&gt;.Count
+        /// joints at a time; entries of joints not pending are computed from stale inputs and ignored.</summary>
+        private void PendingAlphas(int count)
+        {
+            int width = Vector<float>.Count;
+            int k = 0;
+            if (Vector.IsHardwareAccelerated)
+            {
+                var twoPi = new Vector<float>(2f * MathF.PI);
+                var one = Vector<float>.One;
+                var infinity = new Vector<float>(float.PositiveInfinity);
+                for (; k < count && k + width <= Body.MaxJoints; k += width)
+                {
+                    var cutoff = new Vector<float>(_minCutoff, k) + new Vector<float>(_beta, k) * Vector.SquareRoot(new Vector<float>(_speedSquared, k));
+                    var r = twoPi * cutoff * new Vector<float>(_step, k);
+                    Vector.ConditionalSelect(Vector.Equals(r, infinity), one, r / (one + r)).CopyTo(_alpha, k);
+                }
+            }
+            for (; k < count; k++)
+                _alpha[k] = OneEuroFilter.Alpha(_minCutoff[k] + _beta[k] * MathF.Sqrt(_speedSquared[k]), _step[k]);
         }
     }
 }

@@ -46,9 +46,19 @@ namespace KinectMocap
         /// same dt with the same derivative cutoff) computed by the caller.</summary>
         internal Vector3 StepInitialized(Vector3 x, float dt, float inverseDt, float derivativeAlpha, in OneEuroParameters parameters)
         {
-            var velocity = (x - _value) * inverseDt;
-            var derivative = _derivative + derivativeAlpha * (velocity - _derivative);
+            var derivative = SmoothedDerivative(x, inverseDt, derivativeAlpha);
             float alpha = OneEuroFilter.Alpha(parameters.MinCutoff + parameters.Beta * MathF.Sqrt(Rotations.Dot(derivative, derivative)), dt);
+            return Commit(x, derivative, alpha);
+        }
+
+        /// <summary>The first half of a step, state unchanged: the smoothed velocity (units/s) the
+        /// sample gives, whose magnitude sets the cutoff of <see cref="Commit"/>'s α.</summary>
+        internal Vector3 SmoothedDerivative(Vector3 x, float inverseDt, float derivativeAlpha) =>
+            _derivative + derivativeAlpha * ((x - _value) * inverseDt - _derivative);
+
+        /// <summary>The second half of a step: moves the value towards the sample by α and keeps the derivative.</summary>
+        internal Vector3 Commit(Vector3 x, Vector3 derivative, float alpha)
+        {
             var value = alpha >= 1f ? x : _value + alpha * (x - _value);
             if (!Rotations.IsFinite(value) || !Rotations.IsFinite(derivative))
             {
