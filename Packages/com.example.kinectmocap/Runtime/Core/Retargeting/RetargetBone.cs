@@ -57,6 +57,10 @@ namespace KinectMocap
 
         public Quaternion BaseLocal;
 
+        /// <summary>EndLocal turned by BaseLocal: where the End point lies from the bone's origin in the
+        /// frame it hangs from, at the base rotation (kept in step with BaseLocal).</summary>
+        public Vector3 EndInFrame;
+
         /// <summary>conj(frame of (EndRest, SecondaryRest)) * RestWorld and the same for (EndRest, FootRest),
         /// so a solve needs only the tracked pair's frame; Has* false where the rest pair is degenerate.</summary>
         public Quaternion PairToWorld;

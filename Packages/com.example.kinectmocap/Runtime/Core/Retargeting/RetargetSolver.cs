@@ -80,6 +80,7 @@ namespace KinectMocap
                 rb.FootPairToWorld = Quaternion.Conjugate(footPair) * rb.RestWorld;
                 rb.ChainIsIdentity = rb.Parent >= 0 && rb.Chain == Quaternion.Identity;
                 rb.EndAxisLocal = rb.EndLength > 0f ? Vector3.Normalize(rb.EndLocal) : Vector3.Zero;
+                rb.EndInFrame = Vector3.Transform(rb.EndLocal, rb.BaseLocal);
             }
             // A forearm takes its hand's twist when the hand hangs directly from it.
             for (int i = 0; i < _bones.Length; i++)
@@ -155,7 +156,11 @@ namespace KinectMocap
         {
             int i = _index[(int)bone];
             if (i >= 0)
-                _bones[i].BaseLocal = Rotations.IsFinite(local) && local.LengthSquared() > 1e-12f ? Quaternion.Normalize(local) : _bones[i].RestLocal;
+            {
+                var b = _bones[i];
+                b.BaseLocal = Rotations.IsFinite(local) && local.LengthSquared() > 1e-12f ? Quaternion.Normalize(local) : b.RestLocal;
+                b.EndInFrame = Vector3.Transform(b.EndLocal, b.BaseLocal);
+            }
         }
 
         /// <summary>Solves one Kinect v2 body (capture space) at a sensor timestamp (100-ns ticks) into
@@ -491,7 +496,7 @@ namespace KinectMocap
                 u = d;
                 return true;
             }
-            d /= MathF.Sqrt(ld);
+            d *= 1f / MathF.Sqrt(ld);
             var a = Rotations.Rotate(b.StartToOriginLocal, frame);
             float da = Rotations.Dot(d, a);
             float disc = da * da - Rotations.Dot(a, a) + b.EndLength * b.EndLength;
@@ -507,8 +512,10 @@ namespace KinectMocap
 
         private static Quaternion MinimalSwing(RetargetBone b, Quaternion frame, Vector3 u)
         {
+            // The End direction is turned by the frame alone (its base-pose part precomputed), so the
+            // rotation and the frame * BaseLocal product run side by side instead of one after the other.
             var carried = frame * b.BaseLocal;
-            return Rotations.FromTo(Rotations.Rotate(b.EndLocal, carried), b.EndLength, u) * carried;
+            return Rotations.FromTo(Rotations.Rotate(b.EndInFrame, frame), b.EndLength, u) * carried;
         }
 
         private bool TrySecondary(RetargetBone b, out Vector3 s)
@@ -527,10 +534,10 @@ namespace KinectMocap
             if (!Has(KinectV2Joint.HipLeft) || !Has(KinectV2Joint.HipRight))
                 return false;
             var hips = p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight];
-            float lh = hips.Length(), ls = shoulders.Length();
+            float lh = MathF.Sqrt(Rotations.Dot(hips, hips)), ls = MathF.Sqrt(Rotations.Dot(shoulders, shoulders));
             if (!(lh > 1e-6f) || !(ls > 1e-6f))
                 return false;
-            s = hips / lh + shoulders / ls;
+            s = hips * (1f / lh) + shoulders * (1f / ls);
             return true;
         }
 
