@@ -240,5 +240,51 @@ namespace KinectMocap.Tests
             long allocated = AllocationMeter.Measure(() => Frame(next++), 999);
             Assert.That(allocated, Is.EqualTo(0L));
         }
+
+        [Test]
+        public void EveryJoint_IsExactlyItsOwnVectorFilter_ThroughGapsInferredAndPassThrough()
+        {
+            // The body filter batches the frame's cutoffs; each joint must still come out bit for bit
+            // as a lone OneEuroVectorFilter stepped with its group's parameters (scaled when Inferred)
+            // over the time since its last usable sample. Hands are pass-through here.
+            var settings = BodyFilterSettings.FromPreset(BodyFilterPreset.Default);
+            settings[JointGroup.Hands] = OneEuroParameters.PassThrough;
+            var filter = new BodyFilter(Set, settings);
+            var reference = new OneEuroVectorFilter[Set.Count];
+            var elapsed = new float[Set.Count];
+            var pose = TestPoses.KinectV2TPose();
+            var body = TestPoses.TrackedBody(pose);
+            var rng = new Random(77);
+            var gaussian = new GaussianNoise(5);
+            var drift = new Vector3[Set.Count];
+            for (int i = 0; i < 300; i++)
+            {
+                float dt = i % 17 == 0 ? 0.05f : Dt;
+                var expected = new Vector3[Set.Count];
+                for (int j = 0; j < Set.Count; j++)
+                {
+                    drift[j] += gaussian.NextVector(0.01 + 0.05 * (j % 3));
+                    var x = pose[j] + drift[j];
+                    double roll = rng.NextDouble();
+                    var state = roll < 0.1 ? JointTrackingState.NotTracked : roll < 0.25 ? JointTrackingState.Inferred : JointTrackingState.Tracked;
+                    body.SetJoint(j, x, state);
+                    if (i > 0)
+                        elapsed[j] += dt;
+                    if (state == JointTrackingState.NotTracked)
+                    {
+                        expected[j] = reference[j].IsInitialized ? reference[j].Value : x;
+                        continue;
+                    }
+                    var p = settings[JointGroups.Of(Set, j)];
+                    if (state == JointTrackingState.Inferred)
+                        p = p.Scaled(settings.InferredCutoffScale);
+                    expected[j] = reference[j].Step(x, reference[j].IsInitialized ? elapsed[j] : dt, p);
+                    elapsed[j] = 0f;
+                }
+                filter.Step(body, i == 0 ? Dt : dt);
+                for (int j = 0; j < Set.Count; j++)
+                    Assert.That(body.Positions[j], Is.EqualTo(expected[j]), $"frame {i}, joint {Set.GetName(j)}");
+            }
+        }
     }
 }

@@ -73,6 +73,32 @@ namespace KinectMocap.Tests
         }
 
         [Test]
+        public void FromToWithKnownLength_MatchesTheMinimalRotation_Bulk()
+        {
+            // The solver's from-to takes |from| as given (a rest vector turned by unit rotations); the
+            // same eight kinds of pair as FromTo, the length worked out in double, not by the code under test.
+            var rng = new Random(1003);
+            for (int i = 0; i < Cases; i++)
+            {
+                RandomPair(rng, i, out var from, out var to);
+                var q = Rotations.FromTo(from, (float)Length(from), to);
+                string at = $"case {i}: from {from:R} to {to:R} gave {q:R}";
+                Assert.That(Rotations.IsFinite(q), Is.True, at);
+                if (!(Length(from) > 1e-6) || !(Length(to) > 1e-6))
+                {
+                    Assert.That(q, Is.EqualTo(Quaternion.Identity), at);
+                    continue;
+                }
+                Assert.That(Length(q), Is.EqualTo(1.0).Within(1e-6), at);
+                Assert.That(AngleAfterRotation(q, from, to), Is.LessThan(1e-5), at);
+                Assert.That(RotationAngle(q), Is.EqualTo(Angle(from, to)).Within(1e-5), at);
+                var v = new Vector3(q.X, q.Y, q.Z);
+                Assert.That(Math.Abs(Dot(v, from)) / Length(from), Is.LessThan(1e-6), at);
+                Assert.That(Math.Abs(Dot(v, to)) / Length(to), Is.LessThan(1e-6), at);
+            }
+        }
+
+        [Test]
         public void FromTo_HandWorked()
         {
             // +X onto +Y is +90° about +Z: (0, 0, sin 45°, cos 45°).
