@@ -25,9 +25,11 @@ namespace KinectMocap
         private readonly int[] _index = new int[HumanBones.Count];
         private readonly Body _work = new Body();
 
-        // The frame being solved: its positions (the caller's, or the mirrored copy's), its joint
-        // states with non-finite joints and untracked bodies made NotTracked, its confidences.
-        private readonly JointTrackingState[] _st = new JointTrackingState[Body.MaxJoints];
+        // The frame being solved: its positions (the caller's, or the mirrored copy's), its confidences,
+        // and which joints it has (not NotTracked, finite, body tracked) and has Tracked, one bit per
+        // KinectV2Joint value, so a test is a mask rather than an array load and bounds check.
+        private uint _has;
+        private uint _fullyTracked;
         private Vector3[] _p;
         private float[] _confidences;
         private readonly KinectV2JointModel _model;
@@ -184,10 +186,20 @@ namespace KinectMocap
             }
             var p = source.Positions;
             var sourceStates = source.States;
-            var st = _st;
-            bool tracked = body.IsTracked;
-            for (int k = 0; k < 25; k++)
-                st[k] = tracked && Rotations.IsFinite(p[k]) ? sourceStates[k] : JointTrackingState.NotTracked;
+            uint has = 0, fully = 0;
+            if (body.IsTracked)
+                for (int k = 0; k < 25; k++)
+                {
+                    var state = sourceStates[k];
+                    if (state != JointTrackingState.NotTracked && Rotations.IsFinite(p[k]))
+                    {
+                        has |= 1u << k;
+                        if (state == JointTrackingState.Tracked)
+                            fully |= 1u << k;
+                    }
+                }
+            _has = has;
+            _fullyTracked = fully;
             _p = p;
             _confidences = source.Confidences;
 
@@ -683,9 +695,9 @@ namespace KinectMocap
             return lowest == float.MaxValue ? 0f : target - lowest;
         }
 
-        private bool Has(KinectV2Joint k) => _st[(int)k] != JointTrackingState.NotTracked;
+        private bool Has(KinectV2Joint k) => (_has & (1u << (int)k)) != 0;
 
-        private bool IsTracked(KinectV2Joint k) => _st[(int)k] == JointTrackingState.Tracked;
+        private bool IsTracked(KinectV2Joint k) => (_fullyTracked & (1u << (int)k)) != 0;
 
         private static float LegLength(AvatarDefinition a, bool left)
         {
