@@ -21,6 +21,7 @@ namespace KinectMocap
         private static readonly float CosBentSquared = MathF.Cos(BentFrom) * MathF.Cos(BentFrom);
 
         private readonly RetargetBone[] _bones;
+        private readonly int[] _solveOrder;
         private readonly HumanBone[] _solvedBones;
         private readonly int[] _index = new int[HumanBones.Count];
         private readonly Body _work = new Body();
@@ -70,6 +71,7 @@ namespace KinectMocap
                 list.Add(Setup(avatar, bone));
             }
             _bones = list.ToArray();
+            _solveOrder = SolveOrder(_bones);
             _solvedBones = new HumanBone[_bones.Length];
             for (int i = 0; i < _bones.Length; i++)
                 _solvedBones[i] = _bones[i].Bone;
@@ -212,8 +214,9 @@ namespace KinectMocap
             var locals = pose.LocalRotations;
             var worlds = pose.WorldRotations;
             var confidence = pose.Confidence;
-            for (int i = 0; i < bones.Length; i++)
-                SolveBone(bones[i], dt, hips, locals, worlds, confidence);
+            var order = _solveOrder;
+            for (int i = 0; i < order.Length; i++)
+                SolveBone(bones[order[i]], dt, hips, locals, worlds, confidence);
 
             float shift = valid && _options.Grounding ? GroundingShift() : 0f;
             // Every bone hangs from the hips, so moving the hips moves them all alike.
@@ -698,6 +701,29 @@ namespace KinectMocap
         private bool Has(KinectV2Joint k) => (_has & (1u << (int)k)) != 0;
 
         private bool IsTracked(KinectV2Joint k) => (_fullyTracked & (1u << (int)k)) != 0;
+
+        /// <summary>Bone indices by depth below the hips (level order, stable): every parent still comes
+        /// before its children, but a bone is rarely right after its own parent, so the CPU can work on
+        /// the legs, the spine and the arms side by side instead of waiting on each parent in turn.</summary>
+        private static int[] SolveOrder(RetargetBone[] bones)
+        {
+            var depth = new int[bones.Length];
+            var order = new int[bones.Length];
+            for (int i = 0; i < bones.Length; i++)
+            {
+                depth[i] = bones[i].Parent >= 0 ? depth[bones[i].Parent] + 1 : 0;
+                order[i] = i;
+            }
+            // Insertion sort: stable, and a few dozen bones once per solver.
+            for (int i = 1; i < order.Length; i++)
+            {
+                int o = order[i], j = i - 1;
+                for (; j >= 0 && depth[order[j]] > depth[o]; j--)
+                    order[j + 1] = order[j];
+                order[j + 1] = o;
+            }
+            return order;
+        }
 
         private static float LegLength(AvatarDefinition a, bool left)
         {
