@@ -24,7 +24,6 @@ namespace KinectMocap
         private OneEuroParameters _orientationInferred;
         // Per-frame scratch for the joints on the common path (filter started, usable sample, valid
         // dt): their cutoffs' square roots and α divisions run as vectors, several joints at a time.
-        private readonly bool[] _pending = new bool[Body.MaxJoints];
         private readonly Vector3[] _derivative = new Vector3[Body.MaxJoints];
         private readonly float[] _speedSquared = new float[Body.MaxJoints];
         private readonly float[] _minCutoff = new float[Body.MaxJoints];
@@ -91,12 +90,12 @@ namespace KinectMocap
             var states = body.States;
             var orientations = body.Orientations;
             float cachedStep = float.NaN, cachedCutoff = float.NaN, cachedInverse = 0f, cachedAlpha = 0f;
-            bool pending = false;
+            // Bit j: joint j waits for the vector pass (Body.MaxJoints is 32).
+            uint pending = 0;
             int count = _jointSet.Count;
             for (int j = 0; j < count; j++)
             {
                 var state = states[j];
-                _pending[j] = false;
                 bool usable = state != JointTrackingState.NotTracked && Rotations.IsFinite(positions[j]);
                 if (!usable)
                 {
@@ -133,8 +132,7 @@ namespace KinectMocap
                     _minCutoff[j] = p.MinCutoff;
                     _beta[j] = p.Beta;
                     _step[j] = step;
-                    _pending[j] = true;
-                    pending = true;
+                    pending |= 1u << j;
                 }
                 else
                 {
@@ -168,11 +166,11 @@ namespace KinectMocap
                     _orientationGap[j] = 0f;
                 orientations[j] = _orientations[j].Step(q, rotationStep, state == JointTrackingState.Tracked ? _orientationTracked : _orientationInferred);
             }
-            if (!pending)
+            if (pending == 0)
                 return;
             PendingAlphas(count);
             for (int j = 0; j < count; j++)
-                if (_pending[j])
+                if ((pending & (1u << j)) != 0)
                     positions[j] = _positions[j].Commit(positions[j], _derivative[j], _alpha[j]);
         }
 
