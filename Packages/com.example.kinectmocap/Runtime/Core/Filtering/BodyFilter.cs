@@ -22,6 +22,14 @@ namespace KinectMocap
         private readonly OneEuroParameters[] _inferred = new OneEuroParameters[Body.MaxJoints];
         private OneEuroParameters _orientationTracked;
         private OneEuroParameters _orientationInferred;
+        // Per-frame scratch for the joints on the common path (filter started, usable sample, valid
+        // dt): their cutoffs' square roots and α divisions run as vectors, several joints at a time.
+        private readonly Vector3[] _derivative = new Vector3[Body.MaxJoints];
+        private readonly float[] _speedSquared = new float[Body.MaxJoints];
+        private readonly float[] _minCutoff = new float[Body.MaxJoints];
+        private readonly float[] _beta = new float[Body.MaxJoints];
+        private readonly float[] _step = new float[Body.MaxJoints];
+        private readonly float[] _alpha = new float[Body.MaxJoints];
         private ulong _trackingId;
         private bool _hasBody;
 
@@ -81,7 +89,11 @@ namespace KinectMocap
             var positions = body.Positions;
             var states = body.States;
             var orientations = body.Orientations;
-            for (int j = 0; j < _jointSet.Count; j++)
+            float cachedStep = float.NaN, cachedCutoff = float.NaN, cachedInverse = 0f, cachedAlpha = 0f;
+            // Bit j: joint j waits for the vector pass (Body.MaxJoints is 32).
+            uint pending = 0;
+            int count = _jointSet.Count;
+            for (int j = 0; j < count; j++)
             {
                 var state = states[j];
                 bool usable = state != JointTrackingState.NotTracked && Rotations.IsFinite(positions[j]);
@@ -98,6 +110,29 @@ namespace KinectMocap
                     }
                     if (dtValid && _positions[j].IsInitialized)
                         _positionGap[j] += dt;
+                }
+                else if (dtValid && _positions[j].IsInitialized)
+                {
+                    float step = dt + _positionGap[j];
+                    _positionGap[j] = 0f;
+                    ref readonly var p = ref state == JointTrackingState.Tracked ? ref _tracked[j] : ref _inferred[j];
+                    // 1/dt and the derivative's α are the same for every joint of a frame that has no
+                    // gap behind it and shares the derivative cutoff: computed once, not per joint.
+                    if (step != cachedStep || p.DerivativeCutoff != cachedCutoff)
+                    {
+                        cachedStep = step;
+                        cachedCutoff = p.DerivativeCutoff;
+                        cachedInverse = 1f / step;
+                        cachedAlpha = OneEuroFilter.Alpha(p.DerivativeCutoff, step);
+                    }
+                    // The cutoff's square root and the α's division wait for the vector pass below.
+                    var derivative = _positions[j].SmoothedDerivative(positions[j], cachedInverse, cachedAlpha);
+                    _derivative[j] = derivative;
+                    _speedSquared[j] = Rotations.Dot(derivative, derivative);
+                    _minCutoff[j] = p.MinCutoff;
+                    _beta[j] = p.Beta;
+                    _step[j] = step;
+                    pending |= 1u << j;
                 }
                 else
                 {
@@ -131,6 +166,35 @@ namespace KinectMocap
                     _orientationGap[j] = 0f;
                 orientations[j] = _orientations[j].Step(q, rotationStep, state == JointTrackingState.Tracked ? _orientationTracked : _orientationInferred);
             }
+            if (pending == 0)
+                return;
+            PendingAlphas(count);
+            for (int j = 0; j < count; j++)
+                if ((pending & (1u << j)) != 0)
+                    positions[j] = _positions[j].Commit(positions[j], _derivative[j], _alpha[j]);
+        }
+
+        /// <summary>OneEuroFilter.Alpha(min + β·sqrt(speed²), step) for joints 0..count-1, the same
+        /// operations in the same order as the scalar path (so the same bits), Vector&lt;float&gt;.Count
+        /// joints at a time; entries of joints not pending are computed from stale inputs and ignored.</summary>
+        private void PendingAlphas(int count)
+        {
+            int width = Vector<float>.Count;
+            int k = 0;
+            if (Vector.IsHardwareAccelerated)
+            {
+                var twoPi = new Vector<float>(2f * MathF.PI);
+                var one = Vector<float>.One;
+                var infinity = new Vector<float>(float.PositiveInfinity);
+                for (; k < count && k + width <= Body.MaxJoints; k += width)
+                {
+                    var cutoff = new Vector<float>(_minCutoff, k) + new Vector<float>(_beta, k) * Vector.SquareRoot(new Vector<float>(_speedSquared, k));
+                    var r = twoPi * cutoff * new Vector<float>(_step, k);
+                    Vector.ConditionalSelect(Vector.Equals(r, infinity), one, r / (one + r)).CopyTo(_alpha, k);
+                }
+            }
+            for (; k < count; k++)
+                _alpha[k] = OneEuroFilter.Alpha(_minCutoff[k] + _beta[k] * MathF.Sqrt(_speedSquared[k]), _step[k]);
         }
     }
 }

@@ -36,6 +36,28 @@ namespace KinectMocap
             return FromToPrecise(from, to);
         }
 
+        /// <summary>FromTo for a <paramref name="from"/> whose length is known (a rest vector turned by
+        /// unit rotations): |f x t, |f||t| + f.t|² = 2 |f||t| (|f||t| + f.t), so the normalisation
+        /// needs no four-component dot product and |f| no square root. Same result as FromTo to float
+        /// rounding; the cases FromTo sends to its double path go there too.</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        internal static Quaternion FromTo(Vector3 from, float fromLength, Vector3 to)
+        {
+            float lt = Dot(to, to);
+            if (fromLength > 1e-3f && fromLength < 1e15f && lt > 1e-6f && lt < 1e30f)
+            {
+                float l = fromLength * MathF.Sqrt(lt);
+                float d = Dot(from, to);
+                if (d > -0.9f * l)
+                {
+                    float w = l + d;
+                    float inv = 1f / MathF.Sqrt(2f * l * w);
+                    return new Quaternion(Vector3.Cross(from, to) * inv, w * inv);
+                }
+            }
+            return FromToPrecise(from, to);
+        }
+
         /// <summary>FromTo in double, for tiny, huge and nearly opposite directions; kept out of line so
         /// the float path stays small enough to inline.</summary>
         [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.NoInlining)]
@@ -77,6 +99,16 @@ namespace KinectMocap
             double half = 0.5 * Math.Atan2(s, d);
             double sh = Math.Sin(half);
             return ToUnitQuaternion(cx * sh, cy * sh, cz * sh, Math.Cos(half));
+        }
+
+        /// <summary>Vector3.Dot as a product and two scalar adds: the dpps instruction Vector3.Dot
+        /// becomes is several times slower on some x64 cores (8 micro-ops, ~15 cycles on Zen 1), and
+        /// the solver's chains are made of dot products. Equal to Vector3.Dot to float rounding.</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        internal static float Dot(Vector3 a, Vector3 b)
+        {
+            var m = a * b;
+            return m.X + m.Y + m.Z;
         }
 
         /// <summary>Vector3.Transform(v, q) for a unit q in two cross products instead of two quaternion
@@ -171,17 +203,17 @@ namespace KinectMocap
         {
             // Float for the common case: both at least 1 mm long and more than 1 mrad apart, where
             // float keeps ~1e-6 rad; the rest goes to the double path with its finer thresholds.
-            float lp = primary.LengthSquared(), lb = secondary.LengthSquared();
+            float lp = Dot(primary, primary), lb = Dot(secondary, secondary);
             if (lp > 1e-6f && lb > 1e-6f && lp < 1e30f && lb < 1e30f)
             {
                 // The secondary's part perpendicular to the raw primary needs no square root, so the
                 // two axes' normalisations do not wait on each other.
-                var sp = secondary - primary * (Vector3.Dot(primary, secondary) / lp);
-                float ls = sp.LengthSquared();
+                var sp = secondary - primary * (Dot(primary, secondary) / lp);
+                float ls = Dot(sp, sp);
                 if (ls > 1e-6f * lb)
                 {
-                    var a = primary / MathF.Sqrt(lp);
-                    var sv = sp / MathF.Sqrt(ls);
+                    var a = primary * (1f / MathF.Sqrt(lp));
+                    var sv = sp * (1f / MathF.Sqrt(ls));
                     var c = Vector3.Cross(a, sv);
                     rotation = FromMatrixFloat(a.X, sv.X, c.X, a.Y, sv.Y, c.Y, a.Z, sv.Z, c.Z);
                     return true;
@@ -192,18 +224,34 @@ namespace KinectMocap
 
         private static Quaternion FromMatrixFloat(float m00, float m01, float m02, float m10, float m11, float m12, float m20, float m21, float m22)
         {
-            // Shepperd's method, each branch scaled by 4|largest component| as in FromMatrix.
+            // Shepperd's method, each branch scaled by 4|largest component| as in FromMatrix. The
+            // matrix is orthonormal to float rounding, so that component is sqrt(k)/2 for the branch's
+            // k = 1 + (signed diagonal sum) and the scale 2 sqrt(k) is known before the products: no
+            // four-component normalisation on the way out.
             float trace = m00 + m11 + m22;
+            float k;
             Quaternion q;
             if (trace > 0f)
-                q = new Quaternion(m21 - m12, m02 - m20, m10 - m01, trace + 1f);
+            {
+                k = trace + 1f;
+                q = new Quaternion(m21 - m12, m02 - m20, m10 - m01, k);
+            }
             else if (m00 > m11 && m00 > m22)
-                q = new Quaternion(1f + m00 - m11 - m22, m01 + m10, m02 + m20, m21 - m12);
+            {
+                k = 1f + m00 - m11 - m22;
+                q = new Quaternion(k, m01 + m10, m02 + m20, m21 - m12);
+            }
             else if (m11 > m22)
-                q = new Quaternion(m01 + m10, 1f + m11 - m00 - m22, m12 + m21, m02 - m20);
+            {
+                k = 1f + m11 - m00 - m22;
+                q = new Quaternion(m01 + m10, k, m12 + m21, m02 - m20);
+            }
             else
-                q = new Quaternion(m02 + m20, m12 + m21, 1f + m22 - m00 - m11, m10 - m01);
-            return Quaternion.Normalize(q);
+            {
+                k = 1f + m22 - m00 - m11;
+                q = new Quaternion(m02 + m20, m12 + m21, k, m10 - m01);
+            }
+            return q * (0.5f / MathF.Sqrt(k));
         }
 
         [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.NoInlining)]

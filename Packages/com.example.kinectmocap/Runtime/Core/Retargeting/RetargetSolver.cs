@@ -5,6 +5,7 @@
 using System;
 using System.Collections.Generic;
 using System.Numerics;
+using System.Runtime.CompilerServices;
 
 namespace KinectMocap
 {
@@ -20,13 +21,16 @@ namespace KinectMocap
         private static readonly float CosBentSquared = MathF.Cos(BentFrom) * MathF.Cos(BentFrom);
 
         private readonly RetargetBone[] _bones;
+        private readonly int[] _solveOrder;
         private readonly HumanBone[] _solvedBones;
         private readonly int[] _index = new int[HumanBones.Count];
         private readonly Body _work = new Body();
 
-        // The frame being solved: its positions (the caller's, or the mirrored copy's), its joint
-        // states with non-finite joints and untracked bodies made NotTracked, its confidences.
-        private readonly JointTrackingState[] _st = new JointTrackingState[Body.MaxJoints];
+        // The frame being solved: its positions (the caller's, or the mirrored copy's), its confidences,
+        // and which joints it has (not NotTracked, finite, body tracked) and has Tracked, one bit per
+        // KinectV2Joint value, so a test is a mask rather than an array load and bounds check.
+        private uint _has;
+        private uint _fullyTracked;
         private Vector3[] _p;
         private float[] _confidences;
         private readonly KinectV2JointModel _model;
@@ -67,6 +71,7 @@ namespace KinectMocap
                 list.Add(Setup(avatar, bone));
             }
             _bones = list.ToArray();
+            _solveOrder = SolveOrder(_bones);
             _solvedBones = new HumanBone[_bones.Length];
             for (int i = 0; i < _bones.Length; i++)
                 _solvedBones[i] = _bones[i].Bone;
@@ -79,6 +84,7 @@ namespace KinectMocap
                 rb.FootPairToWorld = Quaternion.Conjugate(footPair) * rb.RestWorld;
                 rb.ChainIsIdentity = rb.Parent >= 0 && rb.Chain == Quaternion.Identity;
                 rb.EndAxisLocal = rb.EndLength > 0f ? Vector3.Normalize(rb.EndLocal) : Vector3.Zero;
+                rb.EndInFrame = Vector3.Transform(rb.EndLocal, rb.BaseLocal);
             }
             // A forearm takes its hand's twist when the hand hangs directly from it.
             for (int i = 0; i < _bones.Length; i++)
@@ -154,7 +160,11 @@ namespace KinectMocap
         {
             int i = _index[(int)bone];
             if (i >= 0)
-                _bones[i].BaseLocal = Rotations.IsFinite(local) && local.LengthSquared() > 1e-12f ? Quaternion.Normalize(local) : _bones[i].RestLocal;
+            {
+                var b = _bones[i];
+                b.BaseLocal = Rotations.IsFinite(local) && local.LengthSquared() > 1e-12f ? Quaternion.Normalize(local) : b.RestLocal;
+                b.EndInFrame = Vector3.Transform(b.EndLocal, b.BaseLocal);
+            }
         }
 
         /// <summary>Solves one Kinect v2 body (capture space) at a sensor timestamp (100-ns ticks) into
@@ -178,10 +188,20 @@ namespace KinectMocap
             }
             var p = source.Positions;
             var sourceStates = source.States;
-            var st = _st;
-            bool tracked = body.IsTracked;
-            for (int k = 0; k < 25; k++)
-                st[k] = tracked && Rotations.IsFinite(p[k]) ? sourceStates[k] : JointTrackingState.NotTracked;
+            uint has = 0, fully = 0;
+            if (body.IsTracked)
+                for (int k = 0; k < 25; k++)
+                {
+                    var state = sourceStates[k];
+                    if (state != JointTrackingState.NotTracked && Rotations.IsFinite(p[k]))
+                    {
+                        has |= 1u << k;
+                        if (state == JointTrackingState.Tracked)
+                            fully |= 1u << k;
+                    }
+                }
+            _has = has;
+            _fullyTracked = fully;
             _p = p;
             _confidences = source.Confidences;
 
@@ -191,14 +211,29 @@ namespace KinectMocap
             bool valid = Has(KinectV2Joint.SpineBase);
             var hips = valid ? RootPosition() : _lastHips;
             var bones = _bones;
-            for (int i = 0; i < bones.Length; i++)
-                SolveBone(bones[i], dt, hips);
+            var locals = pose.LocalRotations;
+            var worlds = pose.WorldRotations;
+            var confidence = pose.Confidence;
+            var order = _solveOrder;
+            for (int i = 0; i < order.Length; i++)
+                SolveBone(bones[order[i]], dt, hips, locals, worlds, confidence);
 
             float shift = valid && _options.Grounding ? GroundingShift() : 0f;
             // Every bone hangs from the hips, so moving the hips moves them all alike.
             hips.Y += shift;
             _lastHips = hips;
-            Write(pose, valid, shift);
+            pose.IsValid = valid;
+            var positions = pose.WorldPositions;
+            for (int i = 0; i < bones.Length; i++)
+            {
+                var b = bones[i];
+                // Shifted in a register: adding to a stored Y and reading the vector back would stall
+                // on store forwarding.
+                var position = b.Position;
+                position.Y += shift;
+                positions[(int)b.Bone] = position;
+            }
+            pose.HipsPosition = bones.Length > 0 ? hips : Vector3.Zero;
             return valid;
         }
 
@@ -222,7 +257,9 @@ namespace KinectMocap
             }
         }
 
-        private void SolveBone(RetargetBone b, float dt, Vector3 hips)
+        /// <summary>Solves one bone (its parent solved already) and writes its rotations and confidence
+        /// into the pose's arrays, indexed by HumanBone.</summary>
+        private void SolveBone(RetargetBone b, float dt, Vector3 hips, Quaternion[] locals, Quaternion[] worlds, float[] confidence)
         {
             Quaternion frame;
             if (b.Parent >= 0)
@@ -237,8 +274,8 @@ namespace KinectMocap
                 frame = b.Chain;
                 b.Position = hips;
             }
-            var avatar = Avatar;
-            bool driven = b.Mode != BoneSolveMode.Rest && avatar.IsTracked(b.Bone);
+            int h = (int)b.Bone;
+            bool driven = b.Mode != BoneSolveMode.Rest && Avatar.IsTracked(b.Bone);
             bool ok = false;
             Quaternion world = default;
             if (driven)
@@ -252,29 +289,57 @@ namespace KinectMocap
                     ok = TrySolve(b, frame, out world);
             }
             b.HasPendingHand = false;
-
-            var axis = avatar.GetAxisOverride(b.Bone);
-            Quaternion local;
-            if (ok)
+            if (ok && Avatar.GetAxisOverride(b.Bone).IsNone)
             {
                 // Every solved world rotation is a product of unit quaternions made this frame, unit to
                 // within a few float ulps per level (~1e-6 at the hands), so neither it nor the local
                 // rotation is normalised again: a normalisation's latency would sit on the chain from
                 // the hips to the hands. Only rotations carried over from earlier frames are normalised.
+                // frame * conj(frame) * world is world: take it as solved, so the children's frames wait
+                // on one product less; the local rotation is then off the parent-to-child critical path.
+                var local = Quaternion.Conjugate(frame) * world;
+                b.LastGoodLocal = local;
+                b.HasGood = true;
+                b.LostSeconds = 0f;
+                b.LastWorld = world;
+                b.HasLast = true;
+                b.World = world;
+                locals[h] = local;
+                worlds[h] = world;
+                var c = _confidences;
+                confidence[h] = MathF.Min(c[(int)b.Start], c[(int)b.End]);
+                return;
+            }
+            if (b.Mode == BoneSolveMode.Rest && Avatar.GetAxisOverride(b.Bone).IsNone)
+            {
+                // A bone the sensor does not drive (upper chest, toes) carries its base rotation; the
+                // product of two unit rotations needs no normalisation on the way to the children.
+                var rest = b.BaseLocal;
+                world = frame * rest;
+                b.World = world;
+                locals[h] = rest;
+                worlds[h] = world;
+                confidence[h] = 0f;
+                return;
+            }
+            HoldOrRest(b, dt, frame, ok, driven, world, locals, worlds, confidence);
+        }
+
+        /// <summary>The rarer cases, kept out of the per-bone loop: a lost or untracked bone holds, eases
+        /// or keeps its base rotation; a solved bone with an axis override takes it on its local rotation.</summary>
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private void HoldOrRest(RetargetBone b, float dt, Quaternion frame, bool ok, bool driven, Quaternion world,
+            Quaternion[] locals, Quaternion[] worlds, float[] confidence)
+        {
+            Quaternion local;
+            if (ok)
+            {
                 local = Quaternion.Conjugate(frame) * world;
                 b.LastGoodLocal = local;
                 b.HasGood = true;
                 b.LostSeconds = 0f;
                 b.LastWorld = world;
                 b.HasLast = true;
-                if (axis.IsNone)
-                {
-                    // frame * conj(frame) * world is world: take it as solved, so the children's frames
-                    // wait on one product less; the local rotation is then off the parent-to-child critical path.
-                    b.Local = local;
-                    b.World = world;
-                    return;
-                }
             }
             else if (driven && b.HasGood)
             {
@@ -293,104 +358,137 @@ namespace KinectMocap
             else
                 local = b.BaseLocal;
 
+            var axis = Avatar.GetAxisOverride(b.Bone);
             if (!axis.IsNone)
                 local *= axis.ToQuaternion();
-            b.Local = local;
+            int h = (int)b.Bone;
             b.World = Quaternion.Normalize(frame * local);
+            locals[h] = local;
+            worlds[h] = b.World;
+            var c = _confidences;
+            confidence[h] = b.Mode == BoneSolveMode.Rest || b.LostSeconds > 0f || !b.HasGood
+                ? 0f
+                : MathF.Min(c[(int)b.Start], c[(int)b.End]);
         }
 
+        // One small method per mode rather than one switch holding every mode's locals: the common
+        // MinimalSwing bones then pay for neither a large stack frame to clear nor the other modes' spills.
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private bool TrySolve(RetargetBone b, Quaternion frame, out Quaternion world)
+        {
+            switch (b.Mode)
+            {
+                case BoneSolveMode.MinimalSwing: return TrySwing(b, frame, out world);
+                case BoneSolveMode.AimWithBend: return TryLimb(b, frame, out world);
+                case BoneSolveMode.Hand: return TryHand(b, frame, out world);
+                case BoneSolveMode.AimWithSecondary: return TrySpine(b, frame, out world);
+                case BoneSolveMode.Hips: return TryHips(b, out world);
+                default:
+                    world = default;
+                    return false;
+            }
+        }
+
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private bool TryHips(RetargetBone b, out Quaternion world)
         {
             world = default;
             var p = _p;
-            switch (b.Mode)
+            if (!Has(KinectV2Joint.HipLeft) || !Has(KinectV2Joint.HipRight) || !Has(b.End) || !Has(KinectV2Joint.SpineBase))
+                return false;
+            var hipLine = p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight];
+            var up = p[(int)b.End] - p[(int)KinectV2Joint.SpineBase];
+            if (!b.HasPair || !Rotations.TryFromFrame(hipLine, up, out var target))
+                return false;
+            world = target * b.PairToWorld;
+            return true;
+        }
+
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private bool TrySpine(RetargetBone b, Quaternion frame, out Quaternion world)
+        {
+            world = default;
+            if (!TryAim(b, frame, out var u))
+                return false;
+            if (b.HasPair && TrySecondary(b, out var s) && Rotations.TryFromFrame(u, s, out var target))
+                world = target * b.PairToWorld;
+            else
+                world = MinimalSwing(b, frame, u);
+            return true;
+        }
+
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private bool TryLimb(RetargetBone b, Quaternion frame, out Quaternion world)
+        {
+            world = default;
+            var p = _p;
+            if (!TryAim(b, frame, out var u))
+                return false;
+            float weight = 0f;
+            Quaternion bent = default;
+            if (Has(b.BendEnd))
             {
-                case BoneSolveMode.Hips:
+                var next = p[(int)b.BendEnd] - p[(int)b.End];
+                // The bend exceeds an angle a where u.next < cos(a) |u| |next|; the angle itself
+                // is needed only inside the 3..10 degree blend.
+                float c = Rotations.Dot(u, next), ln = Rotations.Dot(next, next), lun = ln * Rotations.Dot(u, u);
+                bool beyondStraight = ln > Rotations.MinLengthSquared && (c <= 0f || c * c < CosStraightSquared * lun);
+                if (beyondStraight && b.HasPair && Rotations.TryFromFrame(u, next, out var bd))
                 {
-                    if (!Has(KinectV2Joint.HipLeft) || !Has(KinectV2Joint.HipRight) || !Has(b.End) || !Has(KinectV2Joint.SpineBase))
-                        return false;
-                    var hipLine = p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight];
-                    var up = p[(int)b.End] - p[(int)KinectV2Joint.SpineBase];
-                    if (!b.HasPair || !Rotations.TryFromFrame(hipLine, up, out var target))
-                        return false;
-                    world = target * b.PairToWorld;
-                    return true;
-                }
-                case BoneSolveMode.AimWithSecondary:
-                {
-                    if (!TryAim(b, frame, out var u))
-                        return false;
-                    if (b.HasPair && TrySecondary(b, out var s) && Rotations.TryFromFrame(u, s, out var target))
-                        world = target * b.PairToWorld;
+                    bent = bd * b.PairToWorld;
+                    if (c <= 0f || c * c < CosBentSquared * lun)
+                        weight = 1f;
                     else
-                        world = MinimalSwing(b, frame, u);
-                    return true;
-                }
-                case BoneSolveMode.AimWithBend:
-                {
-                    if (!TryAim(b, frame, out var u))
-                        return false;
-                    float weight = 0f;
-                    Quaternion bent = default;
-                    if (Has(b.BendEnd))
                     {
-                        var next = p[(int)b.BendEnd] - p[(int)b.End];
-                        // The bend exceeds an angle a where u.next < cos(a) |u| |next|; the angle itself
-                        // is needed only inside the 3..10 degree blend.
-                        float c = Vector3.Dot(u, next), ln = next.LengthSquared(), lun = ln * u.LengthSquared();
-                        bool beyondStraight = ln > Rotations.MinLengthSquared && (c <= 0f || c * c < CosStraightSquared * lun);
-                        if (beyondStraight && b.HasPair && Rotations.TryFromFrame(u, next, out var bd))
-                        {
-                            bent = bd * b.PairToWorld;
-                            if (c <= 0f || c * c < CosBentSquared * lun)
-                                weight = 1f;
-                            else
-                            {
-                                float angle = Rotations.Angle(u, next);
-                                float t = Math.Min(1f, Math.Max(0f, (angle - StraightBelow) / (BentFrom - StraightBelow)));
-                                weight = t * t * (3f - 2f * t);
-                            }
-                        }
+                        float angle = Rotations.Angle(u, next);
+                        float t = Math.Min(1f, Math.Max(0f, (angle - StraightBelow) / (BentFrom - StraightBelow)));
+                        weight = t * t * (3f - 2f * t);
                     }
-                    if (weight >= 1f)
-                    {
-                        world = bent;
-                        return true;
-                    }
-                    // Fallback when the limb is straight: legs take the foot's direction, arms carry over.
-                    Quaternion fallback;
-                    if (b.HasFootPair && TryFootSecondary(b, out var foot) && Rotations.TryFromFrame(u, foot, out var fd))
-                        fallback = fd * b.FootPairToWorld;
-                    else if (b.HasLast)
-                        fallback = Quaternion.Normalize(Rotations.FromTo(Rotations.Rotate(b.EndLocal, b.LastWorld), u) * b.LastWorld);
-                    else
-                        fallback = Rotations.FromTo(b.EndRest, u) * b.RestWorld;
-                    world = weight <= 0f ? fallback
-                        : Quaternion.Normalize(Quaternion.Slerp(fallback, Rotations.SameHemisphere(bent, fallback), weight));
-                    return true;
                 }
-                case BoneSolveMode.MinimalSwing:
-                {
-                    if (!TryAim(b, frame, out var u))
-                        return false;
-                    world = MinimalSwing(b, frame, u);
-                    if (b.TwistFromHand >= 0)
-                        world = TakeHandTwist(b, _bones[b.TwistFromHand], world);
-                    return true;
-                }
-                case BoneSolveMode.Hand:
-                {
-                    if (!TryAim(b, frame, out var u))
-                        return false;
-                    if (TryHandFrame(b, u, out var hand))
-                        world = hand;
-                    else
-                        world = MinimalSwing(b, frame, u);
-                    return true;
-                }
-                default:
-                    return false;
             }
+            if (weight >= 1f)
+            {
+                world = bent;
+                return true;
+            }
+            // Fallback when the limb is straight: legs take the foot's direction, arms carry over.
+            Quaternion fallback;
+            if (b.HasFootPair && TryFootSecondary(b, out var foot) && Rotations.TryFromFrame(u, foot, out var fd))
+                fallback = fd * b.FootPairToWorld;
+            else if (b.HasLast)
+                fallback = Quaternion.Normalize(Rotations.FromTo(Rotations.Rotate(b.EndLocal, b.LastWorld), b.EndLength, u) * b.LastWorld);
+            else
+                fallback = Rotations.FromTo(b.EndRest, b.EndLength, u) * b.RestWorld;
+            world = weight <= 0f ? fallback
+                : Quaternion.Normalize(Quaternion.Slerp(fallback, Rotations.SameHemisphere(bent, fallback), weight));
+            return true;
+        }
+
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
+        private bool TrySwing(RetargetBone b, Quaternion frame, out Quaternion world)
+        {
+            if (!TryAim(b, frame, out var u))
+            {
+                world = default;
+                return false;
+            }
+            world = MinimalSwing(b, frame, u);
+            if (b.TwistFromHand >= 0)
+                world = TakeHandTwist(b, _bones[b.TwistFromHand], world);
+            return true;
+        }
+
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private bool TryHand(RetargetBone b, Quaternion frame, out Quaternion world)
+        {
+            if (!TryAim(b, frame, out var u))
+            {
+                world = default;
+                return false;
+            }
+            if (!TryHandFrame(b, u, out world))
+                world = MinimalSwing(b, frame, u);
+            return true;
         }
 
         /// <summary>The world direction (not unit length: every use is scale-free) the bone's End point
@@ -398,13 +496,14 @@ namespace KinectMocap
         /// tracked one. Where the segment starts at an ancestor's point (spine, clavicles), the
         /// ancestor's part of the vector is already fixed and only the bone's part can turn: solve
         /// |a + L u| along d for the unit u.</summary>
+        [MethodImpl(MethodImplOptions.AggressiveInlining)]
         private bool TryAim(RetargetBone b, Quaternion frame, out Vector3 u)
         {
             u = default;
             if (!Has(b.Start) || !Has(b.End))
                 return false;
             var d = _p[(int)b.End] - _p[(int)b.Start];
-            float ld = d.LengthSquared();
+            float ld = Rotations.Dot(d, d);
             if (!(ld > Rotations.MinLengthSquared))
                 return false;
             if (!b.HasStartOffset)
@@ -412,24 +511,26 @@ namespace KinectMocap
                 u = d;
                 return true;
             }
-            d /= MathF.Sqrt(ld);
+            d *= 1f / MathF.Sqrt(ld);
             var a = Rotations.Rotate(b.StartToOriginLocal, frame);
-            float da = Vector3.Dot(d, a);
-            float disc = da * da - a.LengthSquared() + b.EndLength * b.EndLength;
+            float da = Rotations.Dot(d, a);
+            float disc = da * da - Rotations.Dot(a, a) + b.EndLength * b.EndLength;
             if (disc < 0f)
             {
                 u = d;
                 return true;
             }
             var v = d * (da + MathF.Sqrt(disc)) - a;
-            u = v.LengthSquared() > Rotations.MinLengthSquared ? v : d;
+            u = Rotations.Dot(v, v) > Rotations.MinLengthSquared ? v : d;
             return true;
         }
 
         private static Quaternion MinimalSwing(RetargetBone b, Quaternion frame, Vector3 u)
         {
+            // The End direction is turned by the frame alone (its base-pose part precomputed), so the
+            // rotation and the frame * BaseLocal product run side by side instead of one after the other.
             var carried = frame * b.BaseLocal;
-            return Rotations.FromTo(Rotations.Rotate(b.EndLocal, carried), u) * carried;
+            return Rotations.FromTo(Rotations.Rotate(b.EndInFrame, frame), b.EndLength, u) * carried;
         }
 
         private bool TrySecondary(RetargetBone b, out Vector3 s)
@@ -448,10 +549,10 @@ namespace KinectMocap
             if (!Has(KinectV2Joint.HipLeft) || !Has(KinectV2Joint.HipRight))
                 return false;
             var hips = p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight];
-            float lh = hips.Length(), ls = shoulders.Length();
+            float lh = MathF.Sqrt(Rotations.Dot(hips, hips)), ls = MathF.Sqrt(Rotations.Dot(shoulders, shoulders));
             if (!(lh > 1e-6f) || !(ls > 1e-6f))
                 return false;
-            s = hips / lh + shoulders / ls;
+            s = hips * (1f / lh) + shoulders * (1f / ls);
             return true;
         }
 
@@ -597,33 +698,32 @@ namespace KinectMocap
             return lowest == float.MaxValue ? 0f : target - lowest;
         }
 
-        private void Write(HumanoidPose pose, bool valid, float shift)
+        private bool Has(KinectV2Joint k) => (_has & (1u << (int)k)) != 0;
+
+        private bool IsTracked(KinectV2Joint k) => (_fullyTracked & (1u << (int)k)) != 0;
+
+        /// <summary>Bone indices by depth below the hips (level order, stable): every parent still comes
+        /// before its children, but a bone is rarely right after its own parent, so the CPU can work on
+        /// the legs, the spine and the arms side by side instead of waiting on each parent in turn.</summary>
+        private static int[] SolveOrder(RetargetBone[] bones)
         {
-            pose.IsValid = valid;
-            var confidences = _confidences;
-            var bones = _bones;
+            var depth = new int[bones.Length];
+            var order = new int[bones.Length];
             for (int i = 0; i < bones.Length; i++)
             {
-                var b = bones[i];
-                int h = (int)b.Bone;
-                // Shifted in a register: adding to the stored Y and reading the vector back would stall
-                // on store forwarding.
-                var position = b.Position;
-                position.Y += shift;
-                b.Position = position;
-                pose.LocalRotations[h] = b.Local;
-                pose.WorldRotations[h] = b.World;
-                pose.WorldPositions[h] = position;
-                pose.Confidence[h] = b.Mode == BoneSolveMode.Rest || b.LostSeconds > 0f || !b.HasGood
-                    ? 0f
-                    : MathF.Min(confidences[(int)b.Start], confidences[(int)b.End]);
+                depth[i] = bones[i].Parent >= 0 ? depth[bones[i].Parent] + 1 : 0;
+                order[i] = i;
             }
-            pose.HipsPosition = bones.Length > 0 ? bones[0].Position : Vector3.Zero;
+            // Insertion sort: stable, and a few dozen bones once per solver.
+            for (int i = 1; i < order.Length; i++)
+            {
+                int o = order[i], j = i - 1;
+                for (; j >= 0 && depth[order[j]] > depth[o]; j--)
+                    order[j + 1] = order[j];
+                order[j + 1] = o;
+            }
+            return order;
         }
-
-        private bool Has(KinectV2Joint k) => _st[(int)k] != JointTrackingState.NotTracked;
-
-        private bool IsTracked(KinectV2Joint k) => _st[(int)k] == JointTrackingState.Tracked;
 
         private static float LegLength(AvatarDefinition a, bool left)
         {
