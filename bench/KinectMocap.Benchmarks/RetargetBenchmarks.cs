@@ -31,6 +31,7 @@ namespace KinectMocap.Benchmarks
         private int[] _end = null!;
         private int[] _parent = null!;
         private Vector3[] _restDirection = null!;
+        private float[] _restLength = null!;
         private Quaternion[] _world = null!;
 
         private int _next;
@@ -71,7 +72,8 @@ namespace KinectMocap.Benchmarks
         }
 
         /// <summary>The floor: per driven bone, the from-to rotation of its rest direction onto the
-        /// tracked segment and one product composing it onto the parent, on the same bodies.</summary>
+        /// tracked segment and one product composing it onto the parent, on the same bodies. The from-to
+        /// is the cheapest the core has (rest length known, as the solver uses it), so the ratio is fair.</summary>
         [Benchmark(Baseline = true)]
         public Quaternion Baseline()
         {
@@ -80,7 +82,7 @@ namespace KinectMocap.Benchmarks
             for (int i = 0; i < _start.Length; i++)
             {
                 var parent = _parent[i] >= 0 ? world[_parent[i]] : Quaternion.Identity;
-                world[i] = Rotations.FromTo(_restDirection[i], p[_end[i]] - p[_start[i]]) * parent;
+                world[i] = Rotations.FromTo(_restDirection[i], _restLength[i], p[_end[i]] - p[_start[i]]) * parent;
             }
             return world[world.Length - 1];
         }
@@ -153,6 +155,7 @@ namespace KinectMocap.Benchmarks
             _end = new int[n];
             _parent = new int[n];
             _restDirection = new Vector3[n];
+            _restLength = new float[n];
             _world = new Quaternion[n];
             for (int i = 0; i < bones.Length; i++)
             {
@@ -168,6 +171,7 @@ namespace KinectMocap.Benchmarks
                     p = bones[p].Parent;
                 _parent[d] = p >= 0 ? solverToDriven[p] : -1;
                 _restDirection[d] = b.Mode == BoneSolveMode.Hips ? b.SecondaryRest : b.EndRest;
+                _restLength[d] = _restDirection[d].Length();
             }
             Console.WriteLine($"// RetargetSolver drives {n} of its {bones.Length} bones on the mannequin");
         }
