@@ -19,6 +19,8 @@ namespace KinectMocap
 
         private static readonly float CosStraightSquared = MathF.Cos(StraightBelow) * MathF.Cos(StraightBelow);
         private static readonly float CosBentSquared = MathF.Cos(BentFrom) * MathF.Cos(BentFrom);
+        private static readonly float SinStraightSquared = 1f - CosStraightSquared;
+        private static readonly float InvBlendSinSquared = 1f / (CosStraightSquared - CosBentSquared);
 
         private readonly RetargetBone[] _bones;
         private readonly int[] _solveOrder;
@@ -440,8 +442,10 @@ namespace KinectMocap
                         weight = 1f;
                     else
                     {
-                        float angle = Rotations.Angle(u, next);
-                        float t = Math.Min(1f, Math.Max(0f, (angle - StraightBelow) / (BentFrom - StraightBelow)));
+                        // Smoothstep over sin² of the bend rather than the angle itself: as smooth and
+                        // monotonic across 3..10 degrees, from the ratio at hand, without an atan2.
+                        float sin2 = 1f - c * c / lun;
+                        float t = Math.Min(1f, Math.Max(0f, (sin2 - SinStraightSquared) * InvBlendSinSquared));
                         weight = t * t * (3f - 2f * t);
                     }
                 }
@@ -459,9 +463,21 @@ namespace KinectMocap
                 fallback = Quaternion.Normalize(Rotations.FromTo(Rotations.Rotate(b.EndLocal, b.LastWorld), b.EndLength, u) * b.LastWorld);
             else
                 fallback = Rotations.FromTo(b.EndRest, b.EndLength, u) * b.RestWorld;
-            world = weight <= 0f ? fallback
-                : Quaternion.Normalize(Quaternion.Slerp(fallback, Rotations.SameHemisphere(bent, fallback), weight));
+            world = weight <= 0f ? fallback : Blend(fallback, bent, weight);
             return true;
+        }
+
+        /// <summary>The normalised lerp from a to b (either sign) by w in 0..1: the two are the same
+        /// bone's swing with two twist estimates, a few degrees apart at most in practice, where it
+        /// follows the slerp closely at a fraction of its cost (no acos, no sines).</summary>
+        [MethodImpl(MethodImplOptions.NoInlining)]
+        private static Quaternion Blend(Quaternion a, Quaternion b, float w)
+        {
+            float d = a.X * b.X + a.Y * b.Y + a.Z * b.Z + a.W * b.W;
+            float wb = d < 0f ? -w : w;
+            var q = a * (1f - w) + b * wb;
+            float l = q.X * q.X + q.Y * q.Y + q.Z * q.Z + q.W * q.W;
+            return q * (1f / MathF.Sqrt(l));
         }
 
         [MethodImpl(MethodImplOptions.AggressiveInlining)]
