@@ -58,6 +58,27 @@ namespace KinectMocap
             return FromToPrecise(from, to);
         }
 
+        /// <summary>FromTo(from, fromLength, to) * right, with the from-to's normalisation applied after
+        /// the product (a product is linear in each factor): the product need not wait for the square
+        /// root and division, which run beside it, so the chain through a bone is shorter.</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        internal static Quaternion FromToTimes(Vector3 from, float fromLength, Vector3 to, Quaternion right)
+        {
+            float lt = Dot(to, to);
+            if (fromLength > 1e-3f && fromLength < 1e15f && lt > 1e-6f && lt < 1e30f)
+            {
+                float l = fromLength * MathF.Sqrt(lt);
+                float d = Dot(from, to);
+                if (d > -0.9f * l)
+                {
+                    float w = l + d;
+                    float inv = 1f / MathF.Sqrt(2f * l * w);
+                    return new Quaternion(Vector3.Cross(from, to), w) * right * inv;
+                }
+            }
+            return FromToPrecise(from, to) * right;
+        }
+
         /// <summary>FromTo in double, for tiny, huge and nearly opposite directions; kept out of line so
         /// the float path stays small enough to inline.</summary>
         [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.NoInlining)]
@@ -215,14 +236,41 @@ namespace KinectMocap
                     var a = primary * (1f / MathF.Sqrt(lp));
                     var sv = sp * (1f / MathF.Sqrt(ls));
                     var c = Vector3.Cross(a, sv);
-                    rotation = FromMatrixFloat(a.X, sv.X, c.X, a.Y, sv.Y, c.Y, a.Z, sv.Z, c.Z);
+                    rotation = FromMatrixFloat(a.X, sv.X, c.X, a.Y, sv.Y, c.Y, a.Z, sv.Z, c.Z, out float scale) * scale;
                     return true;
                 }
             }
             return TryFromFramePrecise(primary, secondary, out rotation);
         }
 
-        private static Quaternion FromMatrixFloat(float m00, float m01, float m02, float m10, float m11, float m12, float m20, float m21, float m22)
+        /// <summary>TryFromFrame(primary, secondary) * right, the frame's normalisation applied after the
+        /// product so the product runs beside its square root and division; identity * right on failure.</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        internal static bool TryFromFrameTimes(Vector3 primary, Vector3 secondary, Quaternion right, out Quaternion rotation)
+        {
+            float lp = Dot(primary, primary), lb = Dot(secondary, secondary);
+            if (lp > 1e-6f && lb > 1e-6f && lp < 1e30f && lb < 1e30f)
+            {
+                var sp = secondary - primary * (Dot(primary, secondary) / lp);
+                float ls = Dot(sp, sp);
+                if (ls > 1e-6f * lb)
+                {
+                    var a = primary * (1f / MathF.Sqrt(lp));
+                    var sv = sp * (1f / MathF.Sqrt(ls));
+                    var c = Vector3.Cross(a, sv);
+                    var q = FromMatrixFloat(a.X, sv.X, c.X, a.Y, sv.Y, c.Y, a.Z, sv.Z, c.Z, out float scale);
+                    rotation = q * right * scale;
+                    return true;
+                }
+            }
+            bool ok = TryFromFramePrecise(primary, secondary, out rotation);
+            rotation *= right;
+            return ok;
+        }
+
+        /// <summary>Shepperd's quaternion of an orthonormal matrix, unnormalised, and the scale that makes it unit.</summary>
+        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
+        private static Quaternion FromMatrixFloat(float m00, float m01, float m02, float m10, float m11, float m12, float m20, float m21, float m22, out float scale)
         {
             // Shepperd's method, each branch scaled by 4|largest component| as in FromMatrix. The
             // matrix is orthonormal to float rounding, so that component is sqrt(k)/2 for the branch's
@@ -251,7 +299,8 @@ namespace KinectMocap
                 k = 1f + m22 - m00 - m11;
                 q = new Quaternion(m02 + m20, m12 + m21, k, m10 - m01);
             }
-            return q * (0.5f / MathF.Sqrt(k));
+            scale = 0.5f / MathF.Sqrt(k);
+            return q;
         }
 
         [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.NoInlining)]

@@ -55,6 +55,10 @@ namespace KinectMocap
 
         public Vector3 HandAxisLocal;
 
+        /// <summary>Hands: the row giving the twist part (conj(BaseLocal) * y).xyz . HandAxisLocal of a
+        /// rotation y as a four-component dot product (kept in step with BaseLocal).</summary>
+        public Quaternion TwistRow;
+
         public Quaternion BaseLocal;
 
         /// <summary>EndLocal turned by BaseLocal: where the End point lies from the bone's origin in the

@@ -87,6 +87,7 @@ namespace KinectMocap
                 rb.ChainIsIdentity = rb.Parent >= 0 && rb.Chain == Quaternion.Identity;
                 rb.EndAxisLocal = rb.EndLength > 0f ? Vector3.Normalize(rb.EndLocal) : Vector3.Zero;
                 rb.EndInFrame = Vector3.Transform(rb.EndLocal, rb.BaseLocal);
+                rb.TwistRow = TwistRowOf(rb.BaseLocal, rb.HandAxisLocal);
             }
             // A forearm takes its hand's twist when the hand hangs directly from it.
             for (int i = 0; i < _bones.Length; i++)
@@ -166,6 +167,7 @@ namespace KinectMocap
                 var b = _bones[i];
                 b.BaseLocal = Rotations.IsFinite(local) && local.LengthSquared() > 1e-12f ? Quaternion.Normalize(local) : b.RestLocal;
                 b.EndInFrame = Vector3.Transform(b.EndLocal, b.BaseLocal);
+                b.TwistRow = TwistRowOf(b.BaseLocal, b.HandAxisLocal);
             }
         }
 
@@ -400,10 +402,7 @@ namespace KinectMocap
                 return false;
             var hipLine = p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight];
             var up = p[(int)b.End] - p[(int)KinectV2Joint.SpineBase];
-            if (!b.HasPair || !Rotations.TryFromFrame(hipLine, up, out var target))
-                return false;
-            world = target * b.PairToWorld;
-            return true;
+            return b.HasPair && Rotations.TryFromFrameTimes(hipLine, up, b.PairToWorld, out world);
         }
 
         [MethodImpl(MethodImplOptions.NoInlining)]
@@ -412,9 +411,7 @@ namespace KinectMocap
             world = default;
             if (!TryAim(b, frame, out var u))
                 return false;
-            if (b.HasPair && TrySecondary(b, out var s) && Rotations.TryFromFrame(u, s, out var target))
-                world = target * b.PairToWorld;
-            else
+            if (!(b.HasPair && TrySecondary(b, out var s) && Rotations.TryFromFrameTimes(u, s, b.PairToWorld, out world)))
                 world = MinimalSwing(b, frame, u);
             return true;
         }
@@ -435,9 +432,8 @@ namespace KinectMocap
                 // is needed only inside the 3..10 degree blend.
                 float c = Rotations.Dot(u, next), ln = Rotations.Dot(next, next), lun = ln * Rotations.Dot(u, u);
                 bool beyondStraight = ln > Rotations.MinLengthSquared && (c <= 0f || c * c < CosStraightSquared * lun);
-                if (beyondStraight && b.HasPair && Rotations.TryFromFrame(u, next, out var bd))
+                if (beyondStraight && b.HasPair && Rotations.TryFromFrameTimes(u, next, b.PairToWorld, out bent))
                 {
-                    bent = bd * b.PairToWorld;
                     if (c <= 0f || c * c < CosBentSquared * lun)
                         weight = 1f;
                     else
@@ -457,12 +453,10 @@ namespace KinectMocap
             }
             // Fallback when the limb is straight: legs take the foot's direction, arms carry over.
             Quaternion fallback;
-            if (b.HasFootPair && TryFootSecondary(b, out var foot) && Rotations.TryFromFrame(u, foot, out var fd))
-                fallback = fd * b.FootPairToWorld;
-            else if (b.HasLast)
-                fallback = Quaternion.Normalize(Rotations.FromTo(Rotations.Rotate(b.EndLocal, b.LastWorld), b.EndLength, u) * b.LastWorld);
-            else
-                fallback = Rotations.FromTo(b.EndRest, b.EndLength, u) * b.RestWorld;
+            if (!(b.HasFootPair && TryFootSecondary(b, out var foot) && Rotations.TryFromFrameTimes(u, foot, b.FootPairToWorld, out fallback)))
+                fallback = b.HasLast
+                    ? Quaternion.Normalize(Rotations.FromToTimes(Rotations.Rotate(b.EndLocal, b.LastWorld), b.EndLength, u, b.LastWorld))
+                    : Rotations.FromToTimes(b.EndRest, b.EndLength, u, b.RestWorld);
             world = weight <= 0f ? fallback : Blend(fallback, bent, weight);
             return true;
         }
@@ -489,8 +483,8 @@ namespace KinectMocap
                 return false;
             }
             world = MinimalSwing(b, frame, u);
-            if (b.TwistFromHand >= 0)
-                world = TakeHandTwist(b, _bones[b.TwistFromHand], world);
+            if (b.TwistFromHand >= 0 && TakeHandTwist(b, _bones[b.TwistFromHand], world, out var twist))
+                world *= twist;
             return true;
         }
 
@@ -546,7 +540,7 @@ namespace KinectMocap
             // The End direction is turned by the frame alone (its base-pose part precomputed), so the
             // rotation and the frame * BaseLocal product run side by side instead of one after the other.
             var carried = frame * b.BaseLocal;
-            return Rotations.FromTo(Rotations.Rotate(b.EndInFrame, frame), b.EndLength, u) * carried;
+            return Rotations.FromToTimes(Rotations.Rotate(b.EndInFrame, frame), b.EndLength, u, carried);
         }
 
         private bool TrySecondary(RetargetBone b, out Vector3 s)
@@ -590,38 +584,53 @@ namespace KinectMocap
             if (!Has(thumb))
                 return false;
             var s = _p[(int)thumb] - _p[(int)hand.Start];
-            if (!hand.HasPair || !Rotations.TryFromFrame(u, s, out var target))
-                return false;
-            world = target * hand.PairToWorld;
-            return true;
+            return hand.HasPair && Rotations.TryFromFrameTimes(u, s, hand.PairToWorld, out world);
         }
 
         /// <summary>Forearm pronation: the twist of the hand about its own axis, relative to where the
         /// untwisted forearm carries it, moves to the forearm; the hand keeps only its swing.</summary>
-        private Quaternion TakeHandTwist(RetargetBone forearm, RetargetBone hand, Quaternion forearmWorld)
+        /// <summary>The forearm's share of the hand's rotation, applied after its swing (world * twist,
+        /// local * twist); false where the hand gives none.</summary>
+        private bool TakeHandTwist(RetargetBone forearm, RetargetBone hand, Quaternion forearmWorld, out Quaternion twist)
         {
+            twist = default;
             var handFrame = hand.ChainIsIdentity ? forearmWorld : forearmWorld * hand.Chain;
             if (!Avatar.IsTracked(hand.Bone) || !TryAim(hand, handFrame, out var u)
                 || !TryHandFrame(hand, u, out var handWorld))
-                return forearmWorld;
-            var carried = handFrame * hand.BaseLocal;
-            var x = Quaternion.Conjugate(carried) * handWorld;
-            // The twist of x about the hand's axis, (n (x.n), w) normalised, re-expressed about the
-            // forearm's axis: the same rotation as CreateFromAxisAngle(axis, TwistAngle(x, n)) without trigonometry.
-            var n = hand.HandAxisLocal;
-            float ts = x.X * n.X + x.Y * n.Y + x.Z * n.Z, tw = x.W;
+                return false;
+            // x = conj(handFrame * BaseLocal) * handWorld is the hand's rotation from where the untwisted
+            // forearm carries it; its twist about the hand's axis n is (n (x.n), x.w) normalised, re-expressed
+            // about the forearm's axis: CreateFromAxisAngle(axis, TwistAngle(x, n)) without trigonometry.
+            // x.w and x.n are four-component dot products of y = conj(handFrame) * handWorld with BaseLocal
+            // and with TwistRow (set up from BaseLocal and n), so x itself is never formed.
+            var y = Quaternion.Conjugate(handFrame) * handWorld;
+            var bl = hand.BaseLocal;
+            var m = hand.TwistRow;
+            float ts = y.X * m.X + y.Y * m.Y + y.Z * m.Z + y.W * m.W;
+            float tw = y.X * bl.X + y.Y * bl.Y + y.Z * bl.Z + y.W * bl.W;
             if (tw < 0f)
             {
                 ts = -ts;
                 tw = -tw;
             }
-            float tl = MathF.Sqrt(ts * ts + tw * tw);
-            float inv = 1f / tl;
-            var twist = tl > 1e-9f ? new Quaternion(forearm.EndAxisLocal * (ts * inv), tw * inv) : Quaternion.Identity;
-            var twisted = forearmWorld * twist;
             hand.PendingHandWorld = handWorld;
             hand.HasPendingHand = true;
-            return twisted;
+            float tl2 = ts * ts + tw * tw;
+            if (!(tl2 > 1e-18f))
+                return false;
+            float inv = 1f / MathF.Sqrt(tl2);
+            twist = new Quaternion(forearm.EndAxisLocal * (ts * inv), tw * inv);
+            return true;
+        }
+
+        /// <summary>The row r with r.y = (conj(baseLocal) * y).xyz . n for every quaternion y: for x =
+        /// conj(b) * y, x.xyz = b.w y.xyz - y.w b.xyz - b.xyz x y.xyz, so x.n = y.xyz . (b.w n - n x b.xyz)
+        /// - y.w (b.xyz . n).</summary>
+        private static Quaternion TwistRowOf(Quaternion baseLocal, Vector3 n)
+        {
+            var bv = new Vector3(baseLocal.X, baseLocal.Y, baseLocal.Z);
+            var r = n * baseLocal.W - Vector3.Cross(n, bv);
+            return new Quaternion(r, -Vector3.Dot(bv, n));
         }
 
         private void MeasureLegs()
