@@ -248,16 +248,20 @@ namespace KinectMocap
         [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
         internal static bool TryFromFrameTimes(Vector3 primary, Vector3 secondary, Quaternion right, out Quaternion rotation)
         {
+            // As TryFromFrame, with the chain from the inputs to the matrix shortened: the secondary's
+            // perpendicular part scaled by |primary|² (no division), and the third axis crossed from the
+            // raw pair and scaled after, beside the normalisations. lp, lb < 1e12 keep lp² lb finite.
             float lp = Dot(primary, primary), lb = Dot(secondary, secondary);
-            if (lp > 1e-6f && lb > 1e-6f && lp < 1e30f && lb < 1e30f)
+            if (lp > 1e-6f && lb > 1e-6f && lp < 1e12f && lb < 1e12f)
             {
-                var sp = secondary - primary * (Dot(primary, secondary) / lp);
+                var sp = secondary * lp - primary * Dot(primary, secondary);
                 float ls = Dot(sp, sp);
-                if (ls > 1e-6f * lb)
+                if (ls > 1e-6f * lb * (lp * lp))
                 {
-                    var a = primary * (1f / MathF.Sqrt(lp));
-                    var sv = sp * (1f / MathF.Sqrt(ls));
-                    var c = Vector3.Cross(a, sv);
+                    float ia = 1f / MathF.Sqrt(lp), isp = 1f / MathF.Sqrt(ls);
+                    var a = primary * ia;
+                    var sv = sp * isp;
+                    var c = Vector3.Cross(primary, sp) * (ia * isp);
                     var q = FromMatrixFloat(a.X, sv.X, c.X, a.Y, sv.Y, c.Y, a.Z, sv.Z, c.Z, out float scale);
                     rotation = q * right * scale;
                     return true;
