@@ -42,6 +42,10 @@ namespace KinectMocap
         public Vector3 StartToOriginLocal;
         public bool HasStartOffset;
 
+        /// <summary>EndLength² - |StartToOriginLocal|² (m²): the aim's discriminant less its one per-frame
+        /// term (the offset turned by a unit rotation keeps its length).</summary>
+        public float AimConstant;
+
         /// <summary>Rest secondary direction (world) and, for bend bones, the joint that ends the next segment.</summary>
         public Vector3 SecondaryRest;
         public KinectV2Joint BendEnd;

@@ -524,7 +524,7 @@ namespace KinectMocap
             d *= 1f / MathF.Sqrt(ld);
             var a = Rotations.Rotate(b.StartToOriginLocal, frame);
             float da = Rotations.Dot(d, a);
-            float disc = da * da - Rotations.Dot(a, a) + b.EndLength * b.EndLength;
+            float disc = da * da + b.AimConstant;
             if (disc < 0f)
             {
                 u = d;
@@ -915,6 +915,7 @@ namespace KinectMocap
             var startToOrigin = origin - _model.RestPosition(start);
             b.HasStartOffset = startToOrigin.LengthSquared() > 1e-10f;
             b.StartToOriginLocal = Vector3.Transform(startToOrigin, Quaternion.Conjugate(skParentRest));
+            b.AimConstant = b.EndLength * b.EndLength - b.StartToOriginLocal.LengthSquared();
             if (!(b.EndLength > 1e-5f))
                 throw new ArgumentException($"avatar '{Avatar.Name}': bone {b.Bone} has no length from its joint to where {end} sits");
         }
