@@ -588,9 +588,8 @@ namespace KinectMocap
         }
 
         /// <summary>Forearm pronation: the twist of the hand about its own axis, relative to where the
-        /// untwisted forearm carries it, moves to the forearm; the hand keeps only its swing.</summary>
-        /// <summary>The forearm's share of the hand's rotation, applied after its swing (world * twist,
-        /// local * twist); false where the hand gives none.</summary>
+        /// untwisted forearm carries it, moves to the forearm (forearmWorld * twist); the hand keeps only
+        /// its swing. False where the hand gives no twist.</summary>
         private bool TakeHandTwist(RetargetBone forearm, RetargetBone hand, Quaternion forearmWorld, out Quaternion twist)
         {
             twist = default;
