@@ -1,7 +1,8 @@
 // Runs the benchmarks: dotnet run -c Release --project bench/KinectMocap.Benchmarks -- --filter '*'
 // For a profiler: `-- --loop SolveOne 20` calls one RetargetBenchmarks method for 20 s in a plain loop;
-// `-- --loop Fuse 5` does the same for FusionBenchmarks.Fuse (six bodies, stabilizer on; `Fuse1`, `FuseNoStabilizer`,
-// `Fuse1NoStabilizer` for the other parameter sets).
+// `-- --loop Fuse 5` does the same for FusionBenchmarks.Fuse (the 64-instant sequence, six bodies, stabilizer on;
+// `Fuse1`, `FuseNoStabilizer`, `Fuse1NoStabilizer` for the other parameter sets), `FuseStatic`, `FuseStatic1`,
+// `FuseStaticNoStabilizer`, `FuseStatic1NoStabilizer` for FusionBenchmarks.FuseStatic (one instant again and again).
 using System;
 using System.Collections.Generic;
 using System.Diagnostics;
@@ -89,17 +90,23 @@ namespace KinectMocap.Benchmarks
             };
         }
 
-        /// <summary>FusionBenchmarks.Fuse: "Fuse" six bodies, "Fuse1" one; a "NoStabilizer" suffix turns the stabilizer off.</summary>
+        /// <summary>FusionBenchmarks: "Fuse" the sequence, "FuseStatic" one instant; then nothing (six bodies) or "1"
+        /// (one); a "NoStabilizer" suffix turns the stabilizer off.</summary>
         private static Action FusionCall(string method)
         {
             var rest = method.Substring(nameof(FusionBenchmarks.Fuse).Length);
+            bool isStatic = rest.StartsWith("Static", StringComparison.Ordinal);
+            if (isStatic)
+                rest = rest.Substring("Static".Length);
             bool stabilize = !rest.EndsWith("NoStabilizer", StringComparison.Ordinal);
             if (!stabilize)
                 rest = rest.Substring(0, rest.Length - "NoStabilizer".Length);
             if (rest != "" && rest != "1" && rest != "6")
-                throw new ArgumentException($"no fusion loop {method}: Fuse, Fuse1, Fuse6, each optionally with NoStabilizer");
+                throw new ArgumentException($"no fusion loop {method}: Fuse, Fuse1, Fuse6, FuseStatic, FuseStatic1, FuseStatic6, each optionally with NoStabilizer");
             var b = new FusionBenchmarks { Bodies = rest == "1" ? 1 : 6, Stabilize = stabilize };
             b.Setup();
+            if (isStatic)
+                return () => b.FuseStatic();
             return () => b.Fuse();
         }
     }
