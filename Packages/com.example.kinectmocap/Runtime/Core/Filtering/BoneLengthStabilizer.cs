@@ -100,9 +100,10 @@ namespace KinectMocap
                 if (length > 0f && float.IsFinite(length))
                 {
                     var median = _lengths[j]!;
-                    if (state == JointTrackingState.Tracked && states[p] == JointTrackingState.Tracked)
-                        median.Add(length);
-                    scale[j] = median.Count > 0 ? median.Median / length : 1f;
+                    float m = state == JointTrackingState.Tracked && states[p] == JointTrackingState.Tracked
+                        ? median.Add(length)
+                        : median.Median;
+                    scale[j] = median.Count > 0 ? m / length : 1f;
                 }
                 else if (Rotations.IsFinite(offset))
                     scale[j] = 1f;
