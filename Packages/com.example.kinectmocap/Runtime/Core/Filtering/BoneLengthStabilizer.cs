@@ -1,6 +1,7 @@
 // Holds every segment of a body at its running median length, so one bad frame cannot stretch a bone.
 using System;
 using System.Numerics;
+using System.Runtime.InteropServices;
 
 namespace KinectMocap
 {
@@ -18,47 +19,81 @@ namespace KinectMocap
         public const int DefaultWindow = 61;
 
         private readonly JointSet _jointSet;
-        private readonly RunningMedian?[] _lengths;
         // The joint set's tables as arrays: read per joint per frame, where interface indexing costs.
         private readonly int[] _parents;
         private readonly int[] _order;
         private readonly Vector3[] _input = new Vector3[Body.MaxJoints];
         private readonly Vector3[] _shift = new Vector3[Body.MaxJoints];
         private readonly float[] _scale = new float[Body.MaxJoints];
+        private readonly float[] _length = new float[Body.MaxJoints];
         private ulong _trackingId;
         private bool _hasBody;
 
+        // Every segment's running median in one block, a lane per segment (joint j at lane _lane[j], -1 for a root),
+        // lanes rounded up to whole SIMD vectors. _sorted holds Window + 1 rows of lanes: row i is each segment's
+        // i-th smallest sample, +inf where it has fewer, and the last row +inf. _ring is each lane's samples in
+        // arrival order ([lane * Window + slot]). _oldest and _value are this frame's sample leaving and arriving
+        // per lane, both +inf where a segment records nothing.
+        private readonly int[] _lane;
+        private readonly int _lanes;
+        private readonly bool _vectorized;
+        private readonly float[] _sorted;
+        private readonly float[] _ring;
+        private readonly int[] _next;
+        private readonly int[] _count;
+        private readonly float[] _oldest;
+        private readonly float[] _value;
+
         public BoneLengthStabilizer(JointSet jointSet, int window = DefaultWindow)
+            : this(jointSet, window, Vector.IsHardwareAccelerated)
+        {
+        }
+
+        /// <param name="vectorized">The row sweep a vector of segments at a time (true) or a segment at a time
+        /// (Unity's Mono and IL2CPP run Vector&lt;T&gt; in software); tests run both.</param>
+        internal BoneLengthStabilizer(JointSet jointSet, int window, bool vectorized)
         {
             _jointSet = jointSet ?? throw new ArgumentNullException(nameof(jointSet));
             if (window < 1)
                 throw new ArgumentOutOfRangeException(nameof(window), window, "window must hold at least one frame");
             Window = window;
-            _lengths = new RunningMedian?[jointSet.Count];
+            _vectorized = vectorized;
             _parents = new int[jointSet.Count];
             _order = new int[jointSet.Count];
+            _lane = new int[jointSet.Count];
+            int segments = 0;
             for (int j = 0; j < jointSet.Count; j++)
             {
                 _parents[j] = jointSet.GetParent(j);
                 _order[j] = jointSet.TopologicalOrder[j];
-                if (_parents[j] >= 0)
-                    _lengths[j] = new RunningMedian(window);
+                _lane[j] = _parents[j] >= 0 ? segments++ : -1;
             }
+            int width = Vector<float>.Count;
+            _lanes = Math.Max(1, (segments + width - 1) / width) * width;
+            _sorted = new float[(window + 1) * _lanes];
+            _ring = new float[window * _lanes];
+            _next = new int[_lanes];
+            _count = new int[_lanes];
+            _oldest = new float[_lanes];
+            _value = new float[_lanes];
+            Reset();
         }
 
         public int Window { get; }
 
         /// <summary>The median length in metres of the segment ending at <paramref name="joint"/>; 0
         /// for the root or before any Tracked sample.</summary>
-        public float MedianLength(int joint) => _lengths[joint]?.Median ?? 0f;
+        public float MedianLength(int joint) => _lane[joint] < 0 ? 0f : MedianOf(_lane[joint]);
 
         /// <summary>How many samples the segment ending at <paramref name="joint"/> holds.</summary>
-        public int SampleCount(int joint) => _lengths[joint]?.Count ?? 0;
+        public int SampleCount(int joint) => _lane[joint] < 0 ? 0 : _count[_lane[joint]];
 
         public void Reset()
         {
-            foreach (var median in _lengths)
-                median?.Clear();
+            for (int i = 0; i < _sorted.Length; i++)
+                _sorted[i] = float.PositiveInfinity;
+            Array.Clear(_next, 0, _next.Length);
+            Array.Clear(_count, 0, _count.Length);
             _hasBody = false;
             _trackingId = 0;
         }
@@ -81,35 +116,55 @@ namespace KinectMocap
             var shift = _shift;
             var parents = _parents;
             var order = _order;
+            var lane = _lane;
+            var length = _length;
+            var oldest = _oldest;
+            var value = _value;
+            int window = Window;
             Array.Copy(positions, input, order.Length);
+            for (int i = 0; i < oldest.Length; i++)
+            {
+                oldest[i] = float.PositiveInfinity;
+                value[i] = float.PositiveInfinity;
+            }
 
-            // Pass 1 records each segment's length and keeps its scale (median / length; 1 keeps the offset, -1
-            // leaves the joint alone). A segment's median depends only on its own samples, so any order will do.
-            // No vector is live across the median's call: the calling convention saves no vector registers, and
-            // a 12-byte spill reloaded as 16 bytes stalls store forwarding.
-            var scale = _scale;
+            // Pass 1: each segment's length (0 where it is not measured) and the sample it records, if any.
             for (int j = 0; j < parents.Length; j++)
             {
                 int p = parents[j];
                 var state = states[j];
-                scale[j] = -1f;
+                length[j] = 0f;
                 if (p < 0 || state == JointTrackingState.NotTracked)
                     continue;
                 var offset = input[j] - input[p];
-                float length = offset.Length();
-                if (length > 0f && float.IsFinite(length))
+                float d = offset.Length();
+                if (d > 0f && float.IsFinite(d))
                 {
-                    var median = _lengths[j]!;
-                    float m = state == JointTrackingState.Tracked && states[p] == JointTrackingState.Tracked
-                        ? median.Add(length)
-                        : median.Median;
-                    scale[j] = median.Count > 0 ? m / length : 1f;
+                    length[j] = d;
+                    if (state == JointTrackingState.Tracked && states[p] == JointTrackingState.Tracked)
+                        Record(lane[j], d, window);
                 }
                 else if (Rotations.IsFinite(offset))
-                    scale[j] = 1f;
+                    length[j] = -1f;
             }
 
-            // Pass 2, parents first: each joint at its parent's corrected position plus its scaled offset.
+            // Pass 2: every segment's sorted samples updated at once.
+            if (_vectorized)
+                SweepVectors();
+            else
+                SweepLanes();
+
+            // Pass 3: each segment's scale (median / length; 1 keeps the offset, -1 leaves the joint alone). A
+            // measured length is > 0; -1 marks a finite zero-length offset, kept as it is.
+            var scale = _scale;
+            for (int j = 0; j < parents.Length; j++)
+            {
+                float d = length[j];
+                int l = lane[j];
+                scale[j] = d > 0f ? (_count[l] > 0 ? MedianOf(l) / d : 1f) : d < 0f ? 1f : -1f;
+            }
+
+            // Pass 4, parents first: each joint at its parent's corrected position plus its scaled offset.
             for (int k = 0; k < order.Length; k++)
             {
                 int j = order[k];
@@ -125,6 +180,91 @@ namespace KinectMocap
                 shift[j] = moved - input[j];
                 positions[j] = moved;
             }
+        }
+
+        /// <summary>Puts <paramref name="sample"/> in lane <paramref name="l"/>'s ring and stages it for the sweep,
+        /// with the sample it replaces (+inf while the window fills: the first padding row goes instead).</summary>
+        private void Record(int l, float sample, int window)
+        {
+            int n = _count[l];
+            int slot = l * window + _next[l];
+            _oldest[l] = n == window ? _ring[slot] : float.PositiveInfinity;
+            _value[l] = sample;
+            _ring[slot] = sample;
+            _next[l] = _next[l] + 1 == window ? 0 : _next[l] + 1;
+            if (n < window)
+                _count[l] = n + 1;
+        }
+
+        // The sweep, per lane, with s the old sorted column, o the sample leaving and v the one arriving: without o
+        // the column is A[i] = s[i] < o ? s[i] : s[i + 1] (the first copy of o goes), and with v inserted it is
+        // R[i] = min(A[i], max(A[i - 1], v)) (A[-1] = -inf). Branch-free and the same work whatever the data, where
+        // moving samples one by one cost about 110 ns per segment on noisy lengths (mispredicted loop exits and
+        // dependent searches). o = v = +inf leaves a column as it is. Rows are rewritten in place in order, each
+        // from the old row below it (held in a register) and the old row above (not yet rewritten).
+
+        private void SweepVectors()
+        {
+            // Whole vectors (a row is whole vectors wide): one bounds check per access, not the four of Vector<T>'s
+            // array constructor and CopyTo.
+            var s = MemoryMarshal.Cast<float, Vector<float>>(_sorted.AsSpan());
+            var oldest = MemoryMarshal.Cast<float, Vector<float>>(_oldest.AsSpan());
+            var value = MemoryMarshal.Cast<float, Vector<float>>(_value.AsSpan());
+            int groups = oldest.Length;
+            int rows = Window;
+            var minusInfinity = new Vector<float>(float.NegativeInfinity);
+            for (int g = 0; g < groups; g++)
+            {
+                var o = oldest[g];
+                var v = value[g];
+                var here = s[g];
+                var below = minusInfinity;
+                for (int i = 0, at = g; i < rows; i++, at += groups)
+                {
+                    var above = s[at + groups];
+                    // Compare-and-select rather than Vector.Min/Max, whose NaN and signed-zero rules cost five
+                    // more instructions each; lengths are positive and finite, the padding +inf.
+                    var without = Vector.ConditionalSelect(Vector.LessThan(here, o), here, above);
+                    var floor = Vector.ConditionalSelect(Vector.LessThan(v, below), below, v);
+                    s[at] = Vector.ConditionalSelect(Vector.LessThan(without, floor), without, floor);
+                    below = without;
+                    here = above;
+                }
+            }
+        }
+
+        private void SweepLanes()
+        {
+            var s = _sorted;
+            int lanes = _lanes;
+            int rows = Window;
+            for (int l = 0; l < lanes; l++)
+            {
+                float o = _oldest[l], v = _value[l];
+                if (v == float.PositiveInfinity)
+                    continue;
+                float here = s[l], below = float.NegativeInfinity;
+                for (int i = 0, at = l; i < rows; i++, at += lanes)
+                {
+                    float above = s[at + lanes];
+                    float without = here < o ? here : above;
+                    float floor = v < below ? below : v;
+                    s[at] = without < floor ? without : floor;
+                    below = without;
+                    here = above;
+                }
+            }
+        }
+
+        /// <summary>The median of lane <paramref name="l"/>'s samples (mean of the middle two for an even count); 0
+        /// when empty.</summary>
+        private float MedianOf(int l)
+        {
+            int n = _count[l];
+            if (n == 0)
+                return 0f;
+            int mid = (n >> 1) * _lanes + l;
+            return (n & 1) == 1 ? _sorted[mid] : 0.5f * (_sorted[mid - _lanes] + _sorted[mid]);
         }
     }
 }

@@ -115,6 +115,62 @@ namespace KinectMocap.Tests
             }
         }
 
+        /// <summary>Each segment's median is the median of its last Window lengths measured with both ends Tracked
+        /// (kept apart per segment, worked out here by sorting), through random states, lengths with repeats, and a
+        /// new tracking id that starts over; both sweeps (vector, and lane by lane as Unity runs it).</summary>
+        [TestCase(true, 61)]
+        [TestCase(false, 61)]
+        [TestCase(true, 4)]
+        [TestCase(false, 7)]
+        public void Stabilizer_Medians_MatchSortingEachSegmentsTrackedLengths(bool vectorized, int window)
+        {
+            var random = new Random(window + (vectorized ? 1 : 2));
+            var stabilizer = new BoneLengthStabilizer(Set, window, vectorized);
+            var history = new List<float>[Set.Count];
+            for (int j = 0; j < Set.Count; j++)
+                history[j] = new List<float>();
+            var pose = TestPoses.KinectV2TPose();
+            for (int frame = 0; frame < 400; frame++)
+            {
+                ulong id = frame < 250 ? 7UL : 8UL;
+                if (frame == 250)
+                    foreach (var h in history)
+                        h.Clear();
+                var positions = new Vector3[pose.Length];
+                for (int j = 0; j < pose.Length; j++)
+                {
+                    // Coarse steps give repeated lengths; the chain is rebuilt from the root so each segment's
+                    // length is exactly what the parent-to-child offset says.
+                    float jitter = random.Next(5) * 0.01f;
+                    int parent = Set.GetParent(j);
+                    positions[j] = parent < 0 ? pose[j] : positions[parent] + (pose[j] - pose[parent]) * (1f + jitter);
+                }
+                var body = TestPoses.TrackedBody(positions, id);
+                for (int j = 0; j < Set.Count; j++)
+                {
+                    int roll = random.Next(10);
+                    body.States[j] = roll == 0 ? JointTrackingState.NotTracked : roll < 3 ? JointTrackingState.Inferred : JointTrackingState.Tracked;
+                }
+                for (int j = 0; j < Set.Count; j++)
+                {
+                    int parent = Set.GetParent(j);
+                    if (parent >= 0 && body.States[j] == JointTrackingState.Tracked && body.States[parent] == JointTrackingState.Tracked)
+                        history[j].Add((body.Positions[j] - body.Positions[parent]).Length());
+                }
+                stabilizer.Step(body);
+                for (int j = 0; j < Set.Count; j++)
+                {
+                    var h = history[j];
+                    var recent = h.GetRange(Math.Max(0, h.Count - window), Math.Min(window, h.Count));
+                    recent.Sort();
+                    int c = recent.Count;
+                    float expected = c == 0 ? 0f : c % 2 == 1 ? recent[c / 2] : 0.5f * (recent[c / 2 - 1] + recent[c / 2]);
+                    Assert.That(stabilizer.SampleCount(j), Is.EqualTo(c), $"frame {frame}, joint {j}");
+                    Assert.That(stabilizer.MedianLength(j), Is.EqualTo(expected), $"frame {frame}, joint {j}");
+                }
+            }
+        }
+
         [Test]
         public void SpikyFrame_GetsItsLengthsBack_AndDescendantsMoveWithTheCorrectedJoint()
         {
