@@ -205,14 +205,44 @@ namespace KinectMocap
 
         private void SweepVectors()
         {
-            // Whole vectors (a row is whole vectors wide): one bounds check per access, not the four of Vector<T>'s
-            // array constructor and CopyTo.
-            var s = MemoryMarshal.Cast<float, Vector<float>>(_sorted.AsSpan());
-            var oldest = MemoryMarshal.Cast<float, Vector<float>>(_oldest.AsSpan());
-            var value = MemoryMarshal.Cast<float, Vector<float>>(_value.AsSpan());
+            // As 32-bit integers: positive floats and +inf order as their bit patterns do (and -inf below them all),
+            // so integer min and max (one instruction each) replace compare-and-select pairs (Vector.Min/Max on
+            // floats follow NaN and signed-zero rules and cost several more). Whole vectors (a row is whole vectors
+            // wide): one bounds check per access, not the four of Vector<T>'s array constructor and CopyTo.
+            var s = MemoryMarshal.Cast<float, Vector<int>>(_sorted.AsSpan());
+            var oldest = MemoryMarshal.Cast<float, Vector<int>>(_oldest.AsSpan());
+            var value = MemoryMarshal.Cast<float, Vector<int>>(_value.AsSpan());
             int groups = oldest.Length;
             int rows = Window;
-            var minusInfinity = new Vector<float>(float.NegativeInfinity);
+            var minusInfinity = new Vector<int>(BitConverter.SingleToInt32Bits(float.NegativeInfinity));
+            if (groups == 3)
+            {
+                // Kinect v2's 24 segments with 8-lane vectors: a row (96 bytes) at a time, so each cache line is
+                // walked once, not once per vector.
+                Vector<int> o0 = oldest[0], o1 = oldest[1], o2 = oldest[2];
+                Vector<int> v0 = value[0], v1 = value[1], v2 = value[2];
+                Vector<int> here0 = s[0], here1 = s[1], here2 = s[2];
+                Vector<int> below0 = minusInfinity, below1 = minusInfinity, below2 = minusInfinity;
+                for (int at = 0, end = rows * 3; at < end; at += 3)
+                {
+                    var above0 = s[at + 3];
+                    var above1 = s[at + 4];
+                    var above2 = s[at + 5];
+                    var without0 = Vector.ConditionalSelect(Vector.LessThan(here0, o0), here0, above0);
+                    var without1 = Vector.ConditionalSelect(Vector.LessThan(here1, o1), here1, above1);
+                    var without2 = Vector.ConditionalSelect(Vector.LessThan(here2, o2), here2, above2);
+                    s[at] = Vector.Min(without0, Vector.Max(below0, v0));
+                    s[at + 1] = Vector.Min(without1, Vector.Max(below1, v1));
+                    s[at + 2] = Vector.Min(without2, Vector.Max(below2, v2));
+                    below0 = without0;
+                    below1 = without1;
+                    below2 = without2;
+                    here0 = above0;
+                    here1 = above1;
+                    here2 = above2;
+                }
+                return;
+            }
             for (int g = 0; g < groups; g++)
             {
                 var o = oldest[g];
@@ -222,11 +252,8 @@ namespace KinectMocap
                 for (int i = 0, at = g; i < rows; i++, at += groups)
                 {
                     var above = s[at + groups];
-                    // Compare-and-select rather than Vector.Min/Max, whose NaN and signed-zero rules cost five
-                    // more instructions each; lengths are positive and finite, the padding +inf.
                     var without = Vector.ConditionalSelect(Vector.LessThan(here, o), here, above);
-                    var floor = Vector.ConditionalSelect(Vector.LessThan(v, below), below, v);
-                    s[at] = Vector.ConditionalSelect(Vector.LessThan(without, floor), without, floor);
+                    s[at] = Vector.Min(without, Vector.Max(below, v));
                     below = without;
                     here = above;
                 }
