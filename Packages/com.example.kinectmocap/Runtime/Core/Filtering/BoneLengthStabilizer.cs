@@ -23,7 +23,6 @@ namespace KinectMocap
         private readonly int[] _parents;
         private readonly int[] _order;
         private readonly Vector3[] _input = new Vector3[Body.MaxJoints];
-        private readonly Vector3[] _shift = new Vector3[Body.MaxJoints];
         private readonly float[] _scale = new float[Body.MaxJoints];
         private readonly float[] _length = new float[Body.MaxJoints];
         private ulong _trackingId;
@@ -32,7 +31,7 @@ namespace KinectMocap
         // Every segment's running median in one block, a lane per segment (joint j at lane _lane[j], -1 for a root),
         // lanes rounded up to whole SIMD vectors. _sorted holds Window + 1 rows of lanes: row i is each segment's
         // i-th smallest sample, +inf where it has fewer, and the last row +inf. _ring is each lane's samples in
-        // arrival order ([lane * Window + slot]). _oldest and _value are this frame's sample leaving and arriving
+        // arrival order ([slot * lanes + lane]: segments usually record together, so one frame's slots share lines). _oldest and _value are this frame's sample leaving and arriving
         // per lane, both +inf where a segment records nothing.
         private readonly int[] _lane;
         private readonly int _lanes;
@@ -76,6 +75,11 @@ namespace KinectMocap
             _count = new int[_lanes];
             _oldest = new float[_lanes];
             _value = new float[_lanes];
+            for (int l = 0; l < _lanes; l++)
+            {
+                _oldest[l] = float.PositiveInfinity;
+                _value[l] = float.PositiveInfinity;
+            }
             Reset();
         }
 
@@ -113,7 +117,6 @@ namespace KinectMocap
             var positions = body.Positions;
             var states = body.States;
             var input = _input;
-            var shift = _shift;
             var parents = _parents;
             var order = _order;
             var lane = _lane;
@@ -122,11 +125,6 @@ namespace KinectMocap
             var value = _value;
             int window = Window;
             Array.Copy(positions, input, order.Length);
-            for (int i = 0; i < oldest.Length; i++)
-            {
-                oldest[i] = float.PositiveInfinity;
-                value[i] = float.PositiveInfinity;
-            }
 
             // Pass 1: each segment's length (0 where it is not measured) and the sample it records, if any.
             for (int j = 0; j < parents.Length; j++)
@@ -134,7 +132,13 @@ namespace KinectMocap
                 int p = parents[j];
                 var state = states[j];
                 length[j] = 0f;
-                if (p < 0 || state == JointTrackingState.NotTracked)
+                if (p < 0)
+                    continue;
+                // Nothing recorded unless Record says otherwise (padding lanes stay +inf from the start).
+                int l = lane[j];
+                oldest[l] = float.PositiveInfinity;
+                value[l] = float.PositiveInfinity;
+                if (state == JointTrackingState.NotTracked)
                     continue;
                 var offset = input[j] - input[p];
                 float d = offset.Length();
@@ -142,7 +146,7 @@ namespace KinectMocap
                 {
                     length[j] = d;
                     if (state == JointTrackingState.Tracked && states[p] == JointTrackingState.Tracked)
-                        Record(lane[j], d, window);
+                        Record(l, d, window);
                 }
                 else if (Rotations.IsFinite(offset))
                     length[j] = -1f;
@@ -168,7 +172,6 @@ namespace KinectMocap
             for (int k = 0; k < order.Length; k++)
             {
                 int j = order[k];
-                shift[j] = Vector3.Zero;
                 float s = scale[j];
                 if (s < 0f)
                     continue;
@@ -176,9 +179,7 @@ namespace KinectMocap
                 var offset = input[j] - input[p];
                 if (s != 1f)
                     offset *= s;
-                var moved = input[p] + shift[p] + offset;
-                shift[j] = moved - input[j];
-                positions[j] = moved;
+                positions[j] = positions[p] + offset;
             }
         }
 
@@ -187,7 +188,7 @@ namespace KinectMocap
         private void Record(int l, float sample, int window)
         {
             int n = _count[l];
-            int slot = l * window + _next[l];
+            int slot = _next[l] * _lanes + l;
             _oldest[l] = n == window ? _ring[slot] : float.PositiveInfinity;
             _value[l] = sample;
             _ring[slot] = sample;

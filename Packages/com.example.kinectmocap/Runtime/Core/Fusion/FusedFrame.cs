@@ -62,5 +62,10 @@ namespace KinectMocap
         }
 
         internal void AddBodyContributors(int body, uint mask) => _bodyMasks[body] |= mask;
+
+        /// <summary>The joint masks, body b's at [b * Body.MaxJoints, ...): for a caller that sets a body's joints in a
+        /// loop and its body mask once (<see cref="AddBodyContributors"/>), so the loop carries no read-modify-write
+        /// of one word through memory.</summary>
+        internal uint[] JointMasks => _jointMasks;
     }
 }

@@ -178,18 +178,31 @@ namespace KinectMocap
             view.FaceDetected = from.FaceDetected;
             view.LeftHand = from.LeftHand;
             view.RightHand = from.RightHand;
-            Array.Copy(from.States, view.States, Joints);
-            Array.Copy(from.Confidences, view.Confidences, Joints);
+            // One loop for all three arrays: three Array.Copy calls of 25 elements cost more in call and size
+            // dispatch than the copying.
+            var states = from.States;
+            var confidences = from.Confidences;
+            var source = from.Positions;
+            var intoStates = view.States;
+            var intoConfidences = view.Confidences;
+            var into = view.Positions;
             if (_poseIsIdentity[sensor])
             {
-                Array.Copy(from.Positions, view.Positions, Joints);
+                for (int j = 0; j < Joints; j++)
+                {
+                    intoStates[j] = states[j];
+                    intoConfidences[j] = confidences[j];
+                    into[j] = source[j];
+                }
                 return;
             }
             var pose = _poseMatrix[sensor];
-            var source = from.Positions;
-            var into = view.Positions;
             for (int j = 0; j < Joints; j++)
+            {
+                intoStates[j] = states[j];
+                intoConfidences[j] = confidences[j];
                 into[j] = Vector3.Transform(source[j], pose);
+            }
         }
 
         /// <summary>SpineBase when seen, else the mean of the joints that are.</summary>
@@ -558,6 +571,9 @@ namespace KinectMocap
             var positions = fused.Positions;
             var states = fused.States;
             var confidences = fused.Confidences;
+            var masks = output.JointMasks;
+            int maskAt = index * Body.MaxJoints;
+            uint bodyMask = 0;
             for (int j = 0; j < Joints; j++)
             {
                 var state0 = states0[j];
@@ -574,14 +590,16 @@ namespace KinectMocap
                         positions[j] = x0;
                         states[j] = state0;
                         confidences[j] = MathF.Min(1f, confidences0[j] * view0);
-                        output.SetJointContributors(index, j, bit0);
+                        masks[maskAt + j] = bit0;
+                        bodyMask |= bit0;
                     }
                     else if (has1)
                     {
                         positions[j] = x1;
                         states[j] = state1;
                         confidences[j] = MathF.Min(1f, confidences1[j] * view1);
-                        output.SetJointContributors(index, j, bit1);
+                        masks[maskAt + j] = bit1;
+                        bodyMask |= bit1;
                     }
                     else
                     {
@@ -634,23 +652,27 @@ namespace KinectMocap
                     positions[j] = x0 + (x1 - x0) * (w1 / (w0 + w1));
                     states[j] = t0 | t1 ? JointTrackingState.Tracked : JointTrackingState.Inferred;
                     confidences[j] = 1f - (1f - c0) * (1f - c1);
-                    output.SetJointContributors(index, j, bit0 | bit1);
+                    masks[maskAt + j] = bit0 | bit1;
+                    bodyMask |= bit0 | bit1;
                 }
                 else if (w1 > 0f)
                 {
                     positions[j] = x1;
                     states[j] = state1;
                     confidences[j] = c1;
-                    output.SetJointContributors(index, j, bit1);
+                    masks[maskAt + j] = bit1;
+                    bodyMask |= bit1;
                 }
                 else
                 {
                     positions[j] = x0;
                     states[j] = state0;
                     confidences[j] = c0;
-                    output.SetJointContributors(index, j, bit0);
+                    masks[maskAt + j] = bit0;
+                    bodyMask |= bit0;
                 }
             }
+            output.AddBodyContributors(index, bodyMask);
         }
 
         /// <summary>Scales each candidate's weight (and confidence) by its agreement with the weighted median

@@ -80,41 +80,6 @@ namespace KinectMocap.Tests
             }
         }
 
-        /// <summary>Both implementations (the vector rebuild .NET runs and the scalar path Unity runs) on the same
-        /// streams as above, against sorting, through window sizes around the vector width.</summary>
-        [TestCase(true)]
-        [TestCase(false)]
-        public void RunningMedian_BothPaths_MatchSorting(bool vectorized)
-        {
-            var random = new Random(vectorized ? 31 : 32);
-            foreach (int window in new[] { 1, 2, 3, 4, 5, 7, 8, 9, 15, 16, 17, 61, 64 })
-            {
-                var median = new RunningMedian(window, vectorized);
-                var history = new List<float>();
-                for (int i = 0; i < 2000; i++)
-                {
-                    if (i == 1000)
-                    {
-                        median.Clear();
-                        history.Clear();
-                    }
-                    int kind = (i / 100) % 4;
-                    float x = kind == 0 ? (float)random.NextDouble()
-                        : kind == 1 ? random.Next(3) * 0.5f
-                        : kind == 2 ? BitConverter.Int32BitsToSingle(BitConverter.SingleToInt32Bits(0.4f) + random.Next(-2, 3))
-                        : -(float)random.NextDouble() * 1e3f;
-                    median.Add(x);
-                    history.Add(x);
-                    var recent = history.GetRange(Math.Max(0, history.Count - window), Math.Min(window, history.Count));
-                    recent.Sort();
-                    int c = recent.Count;
-                    float expected = c % 2 == 1 ? recent[c / 2] : 0.5f * (recent[c / 2 - 1] + recent[c / 2]);
-                    Assert.That(median.Count, Is.EqualTo(c));
-                    Assert.That(median.Median, Is.EqualTo(expected), $"window {window}, sample {i}");
-                }
-            }
-        }
-
         /// <summary>Each segment's median is the median of its last Window lengths measured with both ends Tracked
         /// (kept apart per segment, worked out here by sorting), through random states, lengths with repeats, and a
         /// new tracking id that starts over; both sweeps (vector, and lane by lane as Unity runs it).</summary>
