@@ -23,7 +23,6 @@ namespace KinectMocap
         private readonly int[] _parents;
         private readonly int[] _order;
         private readonly Vector3[] _input = new Vector3[Body.MaxJoints];
-        private readonly float[] _scale = new float[Body.MaxJoints];
         private readonly float[] _length = new float[Body.MaxJoints];
         private ulong _trackingId;
         private bool _hasBody;
@@ -158,27 +157,28 @@ namespace KinectMocap
             else
                 SweepLanes();
 
-            // Pass 3: each segment's scale (median / length; 1 keeps the offset, -1 leaves the joint alone). A
-            // measured length is > 0; -1 marks a finite zero-length offset, kept as it is.
-            var scale = _scale;
-            for (int j = 0; j < parents.Length; j++)
-            {
-                float d = length[j];
-                int l = lane[j];
-                scale[j] = d > 0f ? (_count[l] > 0 ? MedianOf(l) / d : 1f) : d < 0f ? 1f : -1f;
-            }
-
-            // Pass 4, parents first: each joint at its parent's corrected position plus its scaled offset.
+            // Pass 3, parents first: each joint at its parent's corrected position plus its offset scaled to the
+            // median (a measured length is > 0; -1 marks a finite zero-length offset, kept as it is; 0 leaves the
+            // joint alone).
+            var sorted = _sorted;
+            var count = _count;
+            int lanes = _lanes;
             for (int k = 0; k < order.Length; k++)
             {
                 int j = order[k];
-                float s = scale[j];
-                if (s < 0f)
+                float d = length[j];
+                if (d == 0f)
                     continue;
                 int p = parents[j];
                 var offset = input[j] - input[p];
-                if (s != 1f)
-                    offset *= s;
+                int l = lane[j];
+                int n = count[l];
+                if (d > 0f && n > 0)
+                {
+                    int mid = (n >> 1) * lanes + l;
+                    float median = (n & 1) == 1 ? sorted[mid] : 0.5f * (sorted[mid - lanes] + sorted[mid]);
+                    offset *= median / d;
+                }
                 positions[j] = positions[p] + offset;
             }
         }
