@@ -201,8 +201,9 @@ namespace KinectMocap
         // the column is A[i] = s[i] < o ? s[i] : s[i + 1] (the first copy of o goes), and with v inserted it is
         // R[i] = min(A[i], max(A[i - 1], v)) (A[-1] = -inf). Branch-free and the same work whatever the data, where
         // moving samples one by one cost about 110 ns per segment on noisy lengths (mispredicted loop exits and
-        // dependent searches). o = v = +inf leaves a column as it is. Rows are rewritten in place in order, each
-        // from the old row below it (held in a register) and the old row above (not yet rewritten).
+        // dependent searches). o = v = +inf leaves a column as it is. Rows are rewritten in place from the bottom,
+        // row i from old rows i and i + 1 (row i + 1 read before row i is written, and kept for the next step) and
+        // A[i - 1] carried from the step before.
 
         private void SweepVectors()
         {
