@@ -19,11 +19,6 @@ namespace KinectMocap
         public const int DefaultWindow = 61;
 
         private readonly JointSet _jointSet;
-        // The joint set's tables as arrays: read per joint per frame, where interface indexing costs.
-        private readonly int[] _parents;
-        private readonly int[] _order;
-        private readonly Vector3[] _input = new Vector3[Body.MaxJoints];
-        private readonly float[] _length = new float[Body.MaxJoints];
         private ulong _trackingId;
         private bool _hasBody;
 
@@ -41,6 +36,15 @@ namespace KinectMocap
         private readonly int[] _count;
         private readonly float[] _oldest;
         private readonly float[] _value;
+        // By lane: the segment's child and parent joints; lanes in parents-first order; this frame's offsets
+        // (child - parent, metres) and lengths, 0 in padding lanes.
+        private readonly int[] _laneJoint;
+        private readonly int[] _laneParent;
+        private readonly int[] _orderLane;
+        private readonly float[] _dx;
+        private readonly float[] _dy;
+        private readonly float[] _dz;
+        private readonly float[] _length;
 
         public BoneLengthStabilizer(JointSet jointSet, int window = DefaultWindow)
             : this(jointSet, window, Vector.IsHardwareAccelerated)
@@ -56,18 +60,32 @@ namespace KinectMocap
                 throw new ArgumentOutOfRangeException(nameof(window), window, "window must hold at least one frame");
             Window = window;
             _vectorized = vectorized;
-            _parents = new int[jointSet.Count];
-            _order = new int[jointSet.Count];
             _lane = new int[jointSet.Count];
             int segments = 0;
             for (int j = 0; j < jointSet.Count; j++)
-            {
-                _parents[j] = jointSet.GetParent(j);
-                _order[j] = jointSet.TopologicalOrder[j];
-                _lane[j] = _parents[j] >= 0 ? segments++ : -1;
-            }
+                _lane[j] = jointSet.GetParent(j) >= 0 ? segments++ : -1;
             int width = Vector<float>.Count;
             _lanes = Math.Max(1, (segments + width - 1) / width) * width;
+            _laneJoint = new int[segments];
+            _laneParent = new int[segments];
+            for (int j = 0; j < jointSet.Count; j++)
+                if (_lane[j] >= 0)
+                {
+                    _laneJoint[_lane[j]] = j;
+                    _laneParent[_lane[j]] = jointSet.GetParent(j);
+                }
+            _orderLane = new int[segments];
+            int at = 0;
+            for (int k = 0; k < jointSet.Count; k++)
+            {
+                int j = jointSet.TopologicalOrder[k];
+                if (_lane[j] >= 0)
+                    _orderLane[at++] = _lane[j];
+            }
+            _dx = new float[_lanes];
+            _dy = new float[_lanes];
+            _dz = new float[_lanes];
+            _length = new float[_lanes];
             _sorted = new float[(window + 1) * _lanes];
             _ring = new float[window * _lanes];
             _next = new int[_lanes];
@@ -115,71 +133,87 @@ namespace KinectMocap
             }
             var positions = body.Positions;
             var states = body.States;
-            var input = _input;
-            var parents = _parents;
-            var order = _order;
-            var lane = _lane;
+            var laneJoint = _laneJoint;
+            var laneParent = _laneParent;
+            var dx = _dx;
+            var dy = _dy;
+            var dz = _dz;
             var length = _length;
             var oldest = _oldest;
             var value = _value;
+            int segments = laneJoint.Length;
             int window = Window;
-            Array.Copy(positions, input, order.Length);
 
-            // Pass 1: each segment's length (0 where it is not measured) and the sample it records, if any.
-            for (int j = 0; j < parents.Length; j++)
+            // Pass 1: every segment's offset, by lane, as three rows of floats (padding lanes stay 0).
+            for (int l = 0; l < segments; l++)
             {
-                int p = parents[j];
-                var state = states[j];
-                length[j] = 0f;
-                if (p < 0)
-                    continue;
-                // Nothing recorded unless Record says otherwise (padding lanes stay +inf from the start).
-                int l = lane[j];
-                oldest[l] = float.PositiveInfinity;
-                value[l] = float.PositiveInfinity;
-                if (state == JointTrackingState.NotTracked)
-                    continue;
-                var offset = input[j] - input[p];
-                float d = offset.Length();
-                if (d > 0f && float.IsFinite(d))
-                {
-                    length[j] = d;
-                    if (state == JointTrackingState.Tracked && states[p] == JointTrackingState.Tracked)
-                        Record(l, d, window);
-                }
-                else if (Rotations.IsFinite(offset))
-                    length[j] = -1f;
+                var offset = positions[laneJoint[l]] - positions[laneParent[l]];
+                dx[l] = offset.X;
+                dy[l] = offset.Y;
+                dz[l] = offset.Z;
             }
 
-            // Pass 2: every segment's sorted samples updated at once.
+            // Pass 2: their lengths at once, (x² + y²) + z² rounded as Vector3.Length rounds it (so a sample is
+            // the length the caller measures).
+            if (_vectorized)
+            {
+                var x = MemoryMarshal.Cast<float, Vector<float>>(dx.AsSpan());
+                var y = MemoryMarshal.Cast<float, Vector<float>>(dy.AsSpan());
+                var z = MemoryMarshal.Cast<float, Vector<float>>(dz.AsSpan());
+                var d = MemoryMarshal.Cast<float, Vector<float>>(length.AsSpan());
+                for (int g = 0; g < d.Length; g++)
+                    d[g] = Vector.SquareRoot(x[g] * x[g] + y[g] * y[g] + z[g] * z[g]);
+            }
+            else
+                for (int l = 0; l < segments; l++)
+                    length[l] = MathF.Sqrt(dx[l] * dx[l] + dy[l] * dy[l] + dz[l] * dz[l]);
+
+            // Pass 3: the samples recorded (both ends Tracked, a length > 0 and finite), staged for the sweep.
+            for (int l = 0; l < segments; l++)
+            {
+                oldest[l] = float.PositiveInfinity;
+                value[l] = float.PositiveInfinity;
+                float d = length[l];
+                if (d > 0f && d < float.PositiveInfinity && states[laneJoint[l]] == JointTrackingState.Tracked
+                    && states[laneParent[l]] == JointTrackingState.Tracked)
+                    Record(l, d, window);
+            }
+
+            // Pass 4: every segment's sorted samples updated at once.
             if (_vectorized)
                 SweepVectors();
             else
                 SweepLanes();
 
-            // Pass 3, parents first: each joint at its parent's corrected position plus its offset scaled to the
-            // median (a measured length is > 0; -1 marks a finite zero-length offset, kept as it is; 0 leaves the
-            // joint alone).
+            // Pass 5, parents first: each joint at its parent's corrected position plus its offset scaled to the
+            // median. NotTracked joints and non-finite offsets leave the joint alone; a finite zero-length offset,
+            // or a segment without samples, keeps the offset as it is.
             var sorted = _sorted;
             var count = _count;
+            var orderLane = _orderLane;
             int lanes = _lanes;
-            for (int k = 0; k < order.Length; k++)
+            for (int k = 0; k < orderLane.Length; k++)
             {
-                int j = order[k];
-                float d = length[j];
-                if (d == 0f)
+                int l = orderLane[k];
+                int j = laneJoint[l];
+                if (states[j] == JointTrackingState.NotTracked)
                     continue;
-                int p = parents[j];
-                var offset = input[j] - input[p];
-                int l = lane[j];
-                int n = count[l];
-                if (d > 0f && n > 0)
+                float d = length[l];
+                var offset = new Vector3(dx[l], dy[l], dz[l]);
+                float scale = 1f;
+                if (d > 0f && d < float.PositiveInfinity)
                 {
-                    int mid = (n >> 1) * lanes + l;
-                    float median = (n & 1) == 1 ? sorted[mid] : 0.5f * (sorted[mid - lanes] + sorted[mid]);
-                    offset *= median / d;
+                    int n = count[l];
+                    if (n > 0)
+                    {
+                        int mid = (n >> 1) * lanes + l;
+                        float median = (n & 1) == 1 ? sorted[mid] : 0.5f * (sorted[mid - lanes] + sorted[mid]);
+                        scale = median / d;
+                    }
                 }
-                positions[j] = positions[p] + offset;
+                else if (!Rotations.IsFinite(offset))
+                    continue;
+                positions[j] = positions[laneParent[l]] + offset * scale;
             }
         }
 
