@@ -45,6 +45,8 @@ namespace KinectMocap
         private readonly float[] _dy;
         private readonly float[] _dz;
         private readonly float[] _length;
+        private readonly float[] _median;
+        private readonly bool[] _place;
 
         public BoneLengthStabilizer(JointSet jointSet, int window = DefaultWindow)
             : this(jointSet, window, Vector.IsHardwareAccelerated)
@@ -86,6 +88,8 @@ namespace KinectMocap
             _dy = new float[_lanes];
             _dz = new float[_lanes];
             _length = new float[_lanes];
+            _median = new float[_lanes];
+            _place = new bool[_lanes];
             _sorted = new float[(window + 1) * _lanes];
             _ring = new float[window * _lanes];
             _next = new int[_lanes];
@@ -168,15 +172,37 @@ namespace KinectMocap
                 for (int l = 0; l < segments; l++)
                     length[l] = MathF.Sqrt(dx[l] * dx[l] + dy[l] * dy[l] + dz[l] * dz[l]);
 
-            // Pass 3: the samples recorded (both ends Tracked, a length > 0 and finite), staged for the sweep.
+            // Pass 3: the samples recorded (both ends Tracked, a length > 0 and finite) go into their rings and are
+            // staged for the sweep with the samples they replace (+inf while a window fills: the first padding row
+            // goes instead); which joints get placed (not NotTracked, a finite offset).
+            var ring = _ring;
+            var next = _next;
+            var count = _count;
+            var place = _place;
+            int lanes = _lanes;
             for (int l = 0; l < segments; l++)
             {
-                oldest[l] = float.PositiveInfinity;
-                value[l] = float.PositiveInfinity;
                 float d = length[l];
-                if (d > 0f && d < float.PositiveInfinity && states[laneJoint[l]] == JointTrackingState.Tracked
+                var state = states[laneJoint[l]];
+                float o = float.PositiveInfinity, v = float.PositiveInfinity;
+                if (d > 0f && d < float.PositiveInfinity && state == JointTrackingState.Tracked
                     && states[laneParent[l]] == JointTrackingState.Tracked)
-                    Record(l, d, window);
+                {
+                    int n = count[l];
+                    int at = next[l];
+                    int slot = at * lanes + l;
+                    if (n == window)
+                        o = ring[slot];
+                    else
+                        count[l] = n + 1;
+                    v = d;
+                    ring[slot] = d;
+                    next[l] = at + 1 == window ? 0 : at + 1;
+                }
+                oldest[l] = o;
+                value[l] = v;
+                place[l] = state != JointTrackingState.NotTracked
+                    && (d < float.PositiveInfinity || Rotations.IsFinite(new Vector3(dx[l], dy[l], dz[l])));
             }
 
             // Pass 4: every segment's sorted samples updated at once.
@@ -185,50 +211,57 @@ namespace KinectMocap
             else
                 SweepLanes();
 
-            // Pass 5, parents first: each joint at its parent's corrected position plus its offset scaled to the
-            // median. NotTracked joints and non-finite offsets leave the joint alone; a finite zero-length offset,
-            // or a segment without samples, keeps the offset as it is.
+            // Pass 5: each offset scaled to its median where it was measured (> 0, finite) and there are samples;
+            // a finite zero-length or overflowing offset, or a segment without samples, is kept as it is.
             var sorted = _sorted;
-            var count = _count;
+            var median = _median;
+            for (int l = 0; l < segments; l++)
+            {
+                int n = count[l];
+                int mid = (n >> 1) * lanes + l;
+                median[l] = n == 0 ? 0f : (n & 1) == 1 ? sorted[mid] : 0.5f * (sorted[mid - lanes] + sorted[mid]);
+            }
+            if (_vectorized)
+            {
+                var x = MemoryMarshal.Cast<float, Vector<float>>(dx.AsSpan());
+                var y = MemoryMarshal.Cast<float, Vector<float>>(dy.AsSpan());
+                var z = MemoryMarshal.Cast<float, Vector<float>>(dz.AsSpan());
+                var d = MemoryMarshal.Cast<float, Vector<float>>(length.AsSpan());
+                var m = MemoryMarshal.Cast<float, Vector<float>>(median.AsSpan());
+                var infinity = new Vector<float>(float.PositiveInfinity);
+                for (int g = 0; g < d.Length; g++)
+                {
+                    var dg = d[g];
+                    var mg = m[g];
+                    var scaled = Vector.BitwiseAnd(Vector.BitwiseAnd(Vector.GreaterThan(dg, Vector<float>.Zero), Vector.LessThan(dg, infinity)),
+                        Vector.GreaterThan(mg, Vector<float>.Zero));
+                    var scale = Vector.ConditionalSelect(scaled, mg / dg, Vector<float>.One);
+                    x[g] *= scale;
+                    y[g] *= scale;
+                    z[g] *= scale;
+                }
+            }
+            else
+                for (int l = 0; l < segments; l++)
+                {
+                    float d = length[l];
+                    if (d > 0f && d < float.PositiveInfinity && median[l] > 0f)
+                    {
+                        float scale = median[l] / d;
+                        dx[l] *= scale;
+                        dy[l] *= scale;
+                        dz[l] *= scale;
+                    }
+                }
+
+            // Pass 6, parents first: each placed joint at its parent's corrected position plus its scaled offset.
             var orderLane = _orderLane;
-            int lanes = _lanes;
             for (int k = 0; k < orderLane.Length; k++)
             {
                 int l = orderLane[k];
-                int j = laneJoint[l];
-                if (states[j] == JointTrackingState.NotTracked)
-                    continue;
-                float d = length[l];
-                var offset = new Vector3(dx[l], dy[l], dz[l]);
-                float scale = 1f;
-                if (d > 0f && d < float.PositiveInfinity)
-                {
-                    int n = count[l];
-                    if (n > 0)
-                    {
-                        int mid = (n >> 1) * lanes + l;
-                        float median = (n & 1) == 1 ? sorted[mid] : 0.5f * (sorted[mid - lanes] + sorted[mid]);
-                        scale = median / d;
-                    }
-                }
-                else if (!Rotations.IsFinite(offset))
-                    continue;
-                positions[j] = positions[laneParent[l]] + offset * scale;
+                if (place[l])
+                    positions[laneJoint[l]] = positions[laneParent[l]] + new Vector3(dx[l], dy[l], dz[l]);
             }
-        }
-
-        /// <summary>Puts <paramref name="sample"/> in lane <paramref name="l"/>'s ring and stages it for the sweep,
-        /// with the sample it replaces (+inf while the window fills: the first padding row goes instead).</summary>
-        private void Record(int l, float sample, int window)
-        {
-            int n = _count[l];
-            int slot = _next[l] * _lanes + l;
-            _oldest[l] = n == window ? _ring[slot] : float.PositiveInfinity;
-            _value[l] = sample;
-            _ring[slot] = sample;
-            _next[l] = _next[l] + 1 == window ? 0 : _next[l] + 1;
-            if (n < window)
-                _count[l] = n + 1;
         }
 
         // The sweep, per lane, with s the old sorted column, o the sample leaving and v the one arriving: without o
