@@ -474,7 +474,7 @@ namespace KinectMocap
                 bool swap = evidence < -SwapMargin || (evidence <= SwapMargin && track.Swapped[k]);
                 track.Swapped[k] = swap;
                 if (swap && f != Vector3.Zero)
-                    KinectV2Sides.SwapLabels(view);
+                    SwapLabels(view);
                 _viewWeight[v] = facing >= 0f
                     ? _s.SideWeight + (_s.FrontWeight - _s.SideWeight) * facing
                     : _s.SideWeight + (_s.BackWeight - _s.SideWeight) * -facing;
@@ -489,6 +489,48 @@ namespace KinectMocap
         // State weights: an Inferred candidate weighs InferredWeight against a Tracked one. Among candidates of one
         // state it cancels out of the weighted mean and median, so it is left out there: with InferredWeight 0 a
         // joint only Inferred candidates see still has weight (Tracked ones outvote them outright), never 0 / 0.
+
+        private static readonly int[] s_left = SidePairs(0);
+        private static readonly int[] s_right = SidePairs(1);
+
+        private static int[] SidePairs(int side)
+        {
+            var pairs = new int[10];
+            for (int i = 0, at = 0; i < Joints; i++)
+            {
+                int o = (int)KinectV2Sides.Opposite((KinectV2Joint)i);
+                if (o > i)
+                    pairs[at++] = side == 0 ? i : o;
+            }
+            return pairs;
+        }
+
+        /// <summary>KinectV2Sides.SwapLabels for what a view holds: positions, states, confidences and hands (its
+        /// orientations are never loaded, so swapping them is wasted work).</summary>
+        private static void SwapLabels(Body view)
+        {
+            var p = view.Positions;
+            var s = view.States;
+            var c = view.Confidences;
+            var left = s_left;
+            var right = s_right;
+            for (int i = 0; i < left.Length; i++)
+            {
+                int l = left[i], r = right[i];
+                var x = p[l];
+                p[l] = p[r];
+                p[r] = x;
+                var state = s[l];
+                s[l] = s[r];
+                s[r] = state;
+                float confidence = c[l];
+                c[l] = c[r];
+                c[r] = confidence;
+            }
+            var hand = view.LeftHand;
+            view.LeftHand = view.RightHand;
+            view.RightHand = hand;
+        }
 
         /// <summary>Below this much evidence either way a sensor keeps last frame's labelling.</summary>
         private const float SwapMargin = 0.25f;
