@@ -658,19 +658,36 @@ namespace KinectMocap
                 float c0 = MathF.Min(1f, confidences0[j] * view0);
                 float c1 = MathF.Min(1f, confidences1[j] * view1);
                 float d2 = Vector3.DistanceSquared(x0, x1);
+                // frac: x1's share of the weighted mean, worked out straight from the weights and the distance, so
+                // its division does not wait for the agreement's (a chain of two divisions per joint cost more
+                // than everything else here).
+                bool use0 = w0 > 0f, use1 = w1 > 0f;
+                float frac = 0.5f;
                 if (w0 != w1)
                 {
                     // Beyond the gate the lighter one goes; the heavier is the median, so someone always agrees.
-                    float agree = d2 > gate2 ? 0f : scale2 / (scale2 + d2);
-                    if (w1 > w0)
+                    if (d2 > gate2)
                     {
-                        w0 *= agree;
-                        c0 *= agree;
+                        if (w1 > w0)
+                            use0 = false;
+                        else
+                            use1 = false;
                     }
                     else
                     {
-                        w1 *= agree;
-                        c1 *= agree;
+                        // The lighter one's weight and confidence times agree = scale² / (scale² + d²).
+                        float spread = scale2 + d2;
+                        float agree = scale2 / spread;
+                        if (w1 > w0)
+                        {
+                            c0 *= agree;
+                            frac = w1 * spread / (w0 * scale2 + w1 * spread);
+                        }
+                        else
+                        {
+                            c1 *= agree;
+                            frac = w1 * scale2 / (w0 * spread + w1 * scale2);
+                        }
                     }
                 }
                 else
@@ -679,7 +696,7 @@ namespace KinectMocap
                     if (r2 > gate2)
                     {
                         // Nobody agrees with anybody: the first stays, with a quarter of its confidence.
-                        w1 = 0f;
+                        use1 = false;
                         c0 *= 0.25f;
                     }
                     else
@@ -689,15 +706,15 @@ namespace KinectMocap
                         c1 *= agree;
                     }
                 }
-                if (w1 > 0f && w0 > 0f)
+                if (use0 && use1)
                 {
-                    positions[j] = x0 + (x1 - x0) * (w1 / (w0 + w1));
+                    positions[j] = x0 + (x1 - x0) * frac;
                     states[j] = t0 | t1 ? JointTrackingState.Tracked : JointTrackingState.Inferred;
                     confidences[j] = 1f - (1f - c0) * (1f - c1);
                     masks[maskAt + j] = bit0 | bit1;
                     bodyMask |= bit0 | bit1;
                 }
-                else if (w1 > 0f)
+                else if (use1)
                 {
                     positions[j] = x1;
                     states[j] = state1;
