@@ -25,10 +25,11 @@ namespace KinectMocap
 
         /// <summary>The horizontal unit direction the body faces as labelled (from the right-to-left lines of
         /// hips and shoulders, whichever are not NotTracked); false when neither line is usable.</summary>
-        public static bool TryForward(Body body, out Vector3 forward)
+        public static bool TryForward(Body body, out Vector3 forward) => TryForward(body.Positions, body.States, out forward);
+
+        /// <summary><see cref="TryForward(Body, out Vector3)"/> of a body's joint arrays (positions in any space).</summary>
+        public static bool TryForward(Vector3[] p, JointTrackingState[] s, out Vector3 forward)
         {
-            var p = body.Positions;
-            var s = body.States;
             var side = Vector3.Zero;
             if (s[(int)KinectV2Joint.HipLeft] != JointTrackingState.NotTracked && s[(int)KinectV2Joint.HipRight] != JointTrackingState.NotTracked)
                 side += Horizontal(p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight]);

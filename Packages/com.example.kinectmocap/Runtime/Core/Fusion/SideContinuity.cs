@@ -17,11 +17,13 @@ namespace KinectMocap
         /// of <paramref name="body"/> to <paramref name="other"/> (same space): near +1 when the labels as reported
         /// continue it, near -1 when swapped ones do, near 0 when the sides are too close together to tell. Pairs
         /// NotTracked in <paramref name="body"/> are skipped.</summary>
-        public static float Evidence(Body body, Vector3[] other)
+        public static float Evidence(Body body, Vector3[] other) => Evidence(body.Positions, body.States, other);
+
+        /// <summary><see cref="Evidence(Body, Vector3[])"/> of a body's joint arrays, <paramref name="p"/> in
+        /// <paramref name="other"/>'s space.</summary>
+        public static float Evidence(Vector3[] p, JointTrackingState[] s, Vector3[] other)
         {
             float reported = 0f, swapped = 0f;
-            var p = body.Positions;
-            var s = body.States;
             for (int i = 0; i < s_pairs.Length; i += 2)
             {
                 int l = (int)s_pairs[i], r = (int)s_pairs[i + 1];

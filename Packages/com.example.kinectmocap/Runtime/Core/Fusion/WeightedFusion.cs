@@ -23,8 +23,13 @@ namespace KinectMocap
         private readonly float _outlierGate2;
         private readonly float _agreementScale2;
 
-        // Views: sensor k's body b moved into the reference space, at slot k * 6 + b.
-        private readonly Body[] _views;
+        // Views: sensor k's body b, at slot k * 6 + b, read where it lies (never copied or changed): its positions
+        // in the reference space (the body's own for an identity pose, else moved into _viewMoved[slot]), and
+        // whether its left/right labels are read swapped (joint j's data at Opposite(j)).
+        private readonly Body?[] _viewBody;
+        private readonly Vector3[][] _viewPositions;
+        private readonly Vector3[][] _viewMoved;
+        private readonly bool[] _viewSwapped;
         private readonly Vector3[] _viewHips;
         private readonly bool[] _viewValid;
         private readonly float[] _viewWeight;
@@ -69,6 +74,10 @@ namespace KinectMocap
         private readonly float[] _memberWeight;
         private readonly float[] _memberDistance;
         private readonly int[] _memberSensor;
+        // Each member's label map: joint j is read at _memberMap[m][j] (s_same, or s_opposite for a swapped view).
+        private readonly int[][] _memberMap;
+        private static readonly int[] s_same = SideMap(false);
+        private static readonly int[] s_opposite = SideMap(true);
 
         public WeightedFusion(RigidPose[] poses, FusionSettings settings)
         {
@@ -85,15 +94,22 @@ namespace KinectMocap
                 _poseMatrix[k] = Matrix4x4.CreateFromQuaternion(poses[k].Rotation);
                 _poseMatrix[k].Translation = poses[k].Position;
             }
-            _views = new Body[_sensors * MaxPerSensor];
-            for (int i = 0; i < _views.Length; i++)
-                _views[i] = new Body();
-            _viewHips = new Vector3[_views.Length];
-            _viewValid = new bool[_views.Length];
-            _viewWeight = new float[_views.Length];
-            _viewDistance = new float[_views.Length];
-            _viewForward = new Vector3[_views.Length];
-            _viewHasForward = new bool[_views.Length];
+            int views = _sensors * MaxPerSensor;
+            _viewBody = new Body?[views];
+            _viewPositions = new Vector3[views][];
+            _viewMoved = new Vector3[views][];
+            for (int i = 0; i < views; i++)
+            {
+                _viewMoved[i] = new Vector3[Body.MaxJoints];
+                _viewPositions[i] = _viewMoved[i];
+            }
+            _viewSwapped = new bool[views];
+            _viewHips = new Vector3[views];
+            _viewValid = new bool[views];
+            _viewWeight = new float[views];
+            _viewDistance = new float[views];
+            _viewForward = new Vector3[views];
+            _viewHasForward = new bool[views];
             int maxClusters = _sensors * MaxPerSensor;
             _members = new int[maxClusters * _sensors];
             _centre = new Vector3[maxClusters];
@@ -117,6 +133,7 @@ namespace KinectMocap
             _memberWeight = new float[_sensors];
             _memberDistance = new float[_sensors];
             _memberSensor = new int[_sensors];
+            _memberMap = new int[_sensors][];
         }
 
         public void Reset()
@@ -161,64 +178,39 @@ namespace KinectMocap
                     _viewValid[slot] = false;
                     if (b >= count || !frame!.Bodies[b].IsTracked)
                         continue;
-                    var view = _views[slot];
-                    LoadView(frame.Bodies[b], k, view);
-                    if (TryHips(view, out _viewHips[slot]))
+                    var body = frame.Bodies[b];
+                    _viewBody[slot] = body;
+                    _viewSwapped[slot] = false;
+                    var positions = body.Positions;
+                    if (!_poseIsIdentity[k])
+                    {
+                        var pose = _poseMatrix[k];
+                        var moved = _viewMoved[slot];
+                        for (int j = 0; j < Joints; j++)
+                            moved[j] = Vector3.Transform(positions[j], pose);
+                        positions = moved;
+                    }
+                    _viewPositions[slot] = positions;
+                    if (TryHips(positions, body.States, out _viewHips[slot]))
                         _viewValid[slot] = true;
                 }
             }
         }
 
-        /// <summary>What fusion reads of a body, moved into the reference space: positions, states, confidences, ids,
-        /// hands and face. Orientations are left out: the weighted policy fuses positions only.</summary>
-        private void LoadView(Body from, int sensor, Body view)
-        {
-            view.TrackingId = from.TrackingId;
-            view.IsTracked = from.IsTracked;
-            view.FaceDetected = from.FaceDetected;
-            view.LeftHand = from.LeftHand;
-            view.RightHand = from.RightHand;
-            // One loop for all three arrays: three Array.Copy calls of 25 elements cost more in call and size
-            // dispatch than the copying.
-            var states = from.States;
-            var confidences = from.Confidences;
-            var source = from.Positions;
-            var intoStates = view.States;
-            var intoConfidences = view.Confidences;
-            var into = view.Positions;
-            if (_poseIsIdentity[sensor])
-            {
-                for (int j = 0; j < Joints; j++)
-                {
-                    intoStates[j] = states[j];
-                    intoConfidences[j] = confidences[j];
-                    into[j] = source[j];
-                }
-                return;
-            }
-            var pose = _poseMatrix[sensor];
-            for (int j = 0; j < Joints; j++)
-            {
-                intoStates[j] = states[j];
-                intoConfidences[j] = confidences[j];
-                into[j] = Vector3.Transform(source[j], pose);
-            }
-        }
-
         /// <summary>SpineBase when seen, else the mean of the joints that are.</summary>
-        private static bool TryHips(Body body, out Vector3 hips)
+        private static bool TryHips(Vector3[] positions, JointTrackingState[] states, out Vector3 hips)
         {
-            if (body.States[(int)KinectV2Joint.SpineBase] != JointTrackingState.NotTracked)
+            if (states[(int)KinectV2Joint.SpineBase] != JointTrackingState.NotTracked)
             {
-                hips = body.Positions[(int)KinectV2Joint.SpineBase];
+                hips = positions[(int)KinectV2Joint.SpineBase];
                 return Rotations.IsFinite(hips);
             }
             hips = Vector3.Zero;
             int n = 0;
             for (int j = 0; j < Joints; j++)
-                if (body.States[j] != JointTrackingState.NotTracked)
+                if (states[j] != JointTrackingState.NotTracked)
                 {
-                    hips += body.Positions[j];
+                    hips += positions[j];
                     n++;
                 }
             if (n == 0)
@@ -359,7 +351,7 @@ namespace KinectMocap
             for (int k = 0; k < _sensors; k++)
             {
                 int v = _members[c * _sensors + k];
-                if (v != NoView && track.SensorIds[k] != 0 && _views[v].TrackingId == track.SensorIds[k])
+                if (v != NoView && track.SensorIds[k] != 0 && _viewBody[v]!.TrackingId == track.SensorIds[k])
                     return true;
             }
             return false;
@@ -375,11 +367,13 @@ namespace KinectMocap
                 int v = _members[c * _sensors + k];
                 if (v == NoView)
                     continue;
-                var view = _views[v];
+                var view = _viewBody[v]!;
+                bool swapped = _viewSwapped[v];
                 int m = _memberViews++;
-                _memberPositions[m] = view.Positions;
+                _memberPositions[m] = _viewPositions[v];
                 _memberStates[m] = view.States;
                 _memberConfidences[m] = view.Confidences;
+                _memberMap[m] = swapped ? s_opposite : s_same;
                 _memberWeight[m] = _viewWeight[v];
                 _memberDistance[m] = _viewDistance[v];
                 _memberSensor[m] = k;
@@ -388,8 +382,8 @@ namespace KinectMocap
                 if (_viewWeight[v] > bestView)
                 {
                     bestView = _viewWeight[v];
-                    fused.LeftHand = view.LeftHand;
-                    fused.RightHand = view.RightHand;
+                    fused.LeftHand = swapped ? view.RightHand : view.LeftHand;
+                    fused.RightHand = swapped ? view.LeftHand : view.RightHand;
                 }
             }
             fused.TrackingId = track.Id;
@@ -405,7 +399,7 @@ namespace KinectMocap
             // A person turns far less than 60° in a frame; a bigger jump is a labelling glitch, not a turn.
             if (ReferenceSpace.TryForward(fused, out var forward) && (track.Forward == Vector3.Zero || Vector3.Dot(forward, track.Forward) > 0.5f))
                 track.Forward = forward;
-            if (TryHips(fused, out var hips))
+            if (TryHips(fused.Positions, fused.States, out var hips))
                 track.LastHips = hips;
             else
                 track.LastHips = _centre[c];
@@ -425,8 +419,9 @@ namespace KinectMocap
                 int v = _members[c * _sensors + k];
                 if (v == NoView)
                     continue;
-                _viewHasForward[v] = ReferenceSpace.TryForward(_views[v], out _viewForward[v]);
-                if (anchor == NoView && _views[v].FaceDetected && _viewHasForward[v])
+                var view = _viewBody[v]!;
+                _viewHasForward[v] = ReferenceSpace.TryForward(_viewPositions[v], view.States, out _viewForward[v]);
+                if (anchor == NoView && view.FaceDetected && _viewHasForward[v])
                 {
                     anchor = v;
                     anchorForward = _viewForward[v];
@@ -463,18 +458,16 @@ namespace KinectMocap
                 int v = _members[c * _sensors + k];
                 if (v == NoView)
                     continue;
-                var view = _views[v];
                 var toSensor = ReferenceSpace.HorizontalDirection(_viewHips[v], _poses[k].Position);
                 float facing = f == Vector3.Zero ? 1f : Vector3.Dot(f, toSensor);
                 // Evidence for the labels as reported (positive) or swapped (negative), each in [-1, 1]: the
                 // labelled forward against the person's, and which labelling sits nearer last frame's joints.
                 float evidence = _viewHasForward[v] ? Vector3.Dot(_viewForward[v], f) : -facing;
                 if (track.HasPositions)
-                    evidence += SideContinuity.Evidence(view, track.LastPositions);
+                    evidence += SideContinuity.Evidence(_viewPositions[v], _viewBody[v]!.States, track.LastPositions);
                 bool swap = evidence < -SwapMargin || (evidence <= SwapMargin && track.Swapped[k]);
                 track.Swapped[k] = swap;
-                if (swap && f != Vector3.Zero)
-                    SwapLabels(view);
+                _viewSwapped[v] = swap && f != Vector3.Zero;
                 _viewWeight[v] = facing >= 0f
                     ? _s.SideWeight + (_s.FrontWeight - _s.SideWeight) * facing
                     : _s.SideWeight + (_s.BackWeight - _s.SideWeight) * -facing;
@@ -490,46 +483,12 @@ namespace KinectMocap
         // state it cancels out of the weighted mean and median, so it is left out there: with InferredWeight 0 a
         // joint only Inferred candidates see still has weight (Tracked ones outvote them outright), never 0 / 0.
 
-        private static readonly int[] s_left = SidePairs(0);
-        private static readonly int[] s_right = SidePairs(1);
-
-        private static int[] SidePairs(int side)
+        private static int[] SideMap(bool swapped)
         {
-            var pairs = new int[10];
-            for (int i = 0, at = 0; i < Joints; i++)
-            {
-                int o = (int)KinectV2Sides.Opposite((KinectV2Joint)i);
-                if (o > i)
-                    pairs[at++] = side == 0 ? i : o;
-            }
-            return pairs;
-        }
-
-        /// <summary>KinectV2Sides.SwapLabels for what a view holds: positions, states, confidences and hands (its
-        /// orientations are never loaded, so swapping them is wasted work).</summary>
-        private static void SwapLabels(Body view)
-        {
-            var p = view.Positions;
-            var s = view.States;
-            var c = view.Confidences;
-            var left = s_left;
-            var right = s_right;
-            for (int i = 0; i < left.Length; i++)
-            {
-                int l = left[i], r = right[i];
-                var x = p[l];
-                p[l] = p[r];
-                p[r] = x;
-                var state = s[l];
-                s[l] = s[r];
-                s[r] = state;
-                float confidence = c[l];
-                c[l] = c[r];
-                c[r] = confidence;
-            }
-            var hand = view.LeftHand;
-            view.LeftHand = view.RightHand;
-            view.RightHand = hand;
+            var map = new int[Joints];
+            for (int j = 0; j < Joints; j++)
+                map[j] = swapped ? (int)KinectV2Sides.Opposite((KinectV2Joint)j) : j;
+            return map;
         }
 
         /// <summary>Below this much evidence either way a sensor keeps last frame's labelling.</summary>
@@ -541,10 +500,11 @@ namespace KinectMocap
             bool anyTracked = false;
             for (int m = 0; m < _memberViews; m++)
             {
-                var state = _memberStates[m][j];
+                int at = _memberMap[m][j];
+                var state = _memberStates[m][at];
                 if (state == JointTrackingState.NotTracked)
                     continue;
-                var x = _memberPositions[m][j];
+                var x = _memberPositions[m][at];
                 if (!Rotations.IsFinite(x))
                     continue;
                 bool isTracked = state == JointTrackingState.Tracked;
@@ -552,7 +512,7 @@ namespace KinectMocap
                 float viewWeight = _memberWeight[m];
                 _x[n] = x;
                 _w[n] = viewWeight * _memberDistance[m];
-                _c[n] = MathF.Min(1f, _memberConfidences[m][j] * viewWeight);
+                _c[n] = MathF.Min(1f, _memberConfidences[m][at] * viewWeight);
                 _k[n] = _memberSensor[m];
                 _tracked[n] = isTracked;
                 n++;
@@ -606,6 +566,8 @@ namespace KinectMocap
             var positions1 = _memberPositions[1];
             var states1 = _memberStates[1];
             var confidences1 = _memberConfidences[1];
+            var map0 = _memberMap[0];
+            var map1 = _memberMap[1];
             float view0 = _memberWeight[0], weight0 = view0 * _memberDistance[0];
             float view1 = _memberWeight[1], weight1 = view1 * _memberDistance[1];
             uint bit0 = 1u << _memberSensor[0], bit1 = 1u << _memberSensor[1];
@@ -618,10 +580,11 @@ namespace KinectMocap
             uint bodyMask = 0;
             for (int j = 0; j < Joints; j++)
             {
-                var state0 = states0[j];
-                var state1 = states1[j];
-                var x0 = positions0[j];
-                var x1 = positions1[j];
+                int at0 = map0[j], at1 = map1[j];
+                var state0 = states0[at0];
+                var state1 = states1[at1];
+                var x0 = positions0[at0];
+                var x1 = positions1[at1];
                 bool has0 = state0 != JointTrackingState.NotTracked && Rotations.IsFinite(x0);
                 bool has1 = state1 != JointTrackingState.NotTracked && Rotations.IsFinite(x1);
                 if (!has0 || !has1)
@@ -631,7 +594,7 @@ namespace KinectMocap
                     {
                         positions[j] = x0;
                         states[j] = state0;
-                        confidences[j] = MathF.Min(1f, confidences0[j] * view0);
+                        confidences[j] = MathF.Min(1f, confidences0[at0] * view0);
                         masks[maskAt + j] = bit0;
                         bodyMask |= bit0;
                     }
@@ -639,7 +602,7 @@ namespace KinectMocap
                     {
                         positions[j] = x1;
                         states[j] = state1;
-                        confidences[j] = MathF.Min(1f, confidences1[j] * view1);
+                        confidences[j] = MathF.Min(1f, confidences1[at1] * view1);
                         masks[maskAt + j] = bit1;
                         bodyMask |= bit1;
                     }
@@ -655,8 +618,8 @@ namespace KinectMocap
                 // The state weight only matters between a Tracked and an Inferred candidate (see State weights, below).
                 float w0 = t0 || !t1 ? weight0 : weight0 * inferred;
                 float w1 = t1 || !t0 ? weight1 : weight1 * inferred;
-                float c0 = MathF.Min(1f, confidences0[j] * view0);
-                float c1 = MathF.Min(1f, confidences1[j] * view1);
+                float c0 = MathF.Min(1f, confidences0[at0] * view0);
+                float c1 = MathF.Min(1f, confidences1[at1] * view1);
                 float d2 = Vector3.DistanceSquared(x0, x1);
                 // frac: x1's share of the weighted mean, worked out straight from the weights and the distance, so
                 // its division does not wait for the agreement's (a chain of two divisions per joint cost more
