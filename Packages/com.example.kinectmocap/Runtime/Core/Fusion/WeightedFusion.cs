@@ -620,7 +620,11 @@ namespace KinectMocap
                 float w1 = t1 || !t0 ? weight1 : weight1 * inferred;
                 float c0 = MathF.Min(1f, confidences0[at0] * view0);
                 float c1 = MathF.Min(1f, confidences1[at1] * view1);
-                float d2 = Vector3.DistanceSquared(x0, x1);
+                // (x² + y²) + z² as DistanceSquared rounds it, without its dot-product instruction (slow on the Zen
+                // cores this is measured on, and on the critical path of every joint).
+                var delta = x1 - x0;
+                var square = delta * delta;
+                float d2 = square.X + square.Y + square.Z;
                 // frac: x1's share of the weighted mean, worked out straight from the weights and the distance, so
                 // its division does not wait for the agreement's (a chain of two divisions per joint cost more
                 // than everything else here).
@@ -671,7 +675,7 @@ namespace KinectMocap
                 }
                 if (use0 && use1)
                 {
-                    positions[j] = x0 + (x1 - x0) * frac;
+                    positions[j] = x0 + delta * frac;
                     states[j] = t0 | t1 ? JointTrackingState.Tracked : JointTrackingState.Inferred;
                     confidences[j] = 1f - (1f - c0) * (1f - c1);
                     masks[maskAt + j] = bit0 | bit1;
