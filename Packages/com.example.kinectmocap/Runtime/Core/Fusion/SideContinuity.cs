@@ -23,15 +23,24 @@ namespace KinectMocap
         /// <paramref name="other"/>'s space.</summary>
         public static float Evidence(Vector3[] p, JointTrackingState[] s, Vector3[] other)
         {
-            float reported = 0f, swapped = 0f;
+            // Per-axis sums, added up once at the end: four dot products per pair cost more than the rest.
+            var reportedAxes = Vector3.Zero;
+            var swappedAxes = Vector3.Zero;
             for (int i = 0; i < s_pairs.Length; i += 2)
             {
                 int l = (int)s_pairs[i], r = (int)s_pairs[i + 1];
                 if (s[l] == JointTrackingState.NotTracked || s[r] == JointTrackingState.NotTracked)
                     continue;
-                reported += Vector3.DistanceSquared(p[l], other[l]) + Vector3.DistanceSquared(p[r], other[r]);
-                swapped += Vector3.DistanceSquared(p[l], other[r]) + Vector3.DistanceSquared(p[r], other[l]);
+                Vector3 pl = p[l], pr = p[r], ol = other[l], or = other[r];
+                var a = pl - ol;
+                var b = pr - or;
+                var c = pl - or;
+                var d = pr - ol;
+                reportedAxes += a * a + b * b;
+                swappedAxes += c * c + d * d;
             }
+            float reported = reportedAxes.X + reportedAxes.Y + reportedAxes.Z;
+            float swapped = swappedAxes.X + swappedAxes.Y + swappedAxes.Z;
             float total = reported + swapped;
             return total > 1e-8f ? (swapped - reported) / total : 0f;
         }
