@@ -1,4 +1,5 @@
 // Bodies moved from a sensor's capture space into the reference space, and where a body faces there.
+using System;
 using System.Numerics;
 
 namespace KinectMocap
@@ -37,7 +38,8 @@ namespace KinectMocap
                 side += Horizontal(p[(int)KinectV2Joint.ShoulderLeft] - p[(int)KinectV2Joint.ShoulderRight]);
             // Left-handed with +Y up: forward = up × (right-to-left) = (side.z, 0, -side.x).
             forward = new Vector3(side.Z, 0f, -side.X);
-            float l = forward.Length();
+            // Lengths of horizontal vectors as Length() rounds them (y² = +0 adds nothing), without its dot product.
+            float l = MathF.Sqrt(side.Z * side.Z + side.X * side.X);
             if (!(l > 1e-3f) || !float.IsFinite(l))
             {
                 forward = Vector3.Zero;
@@ -63,7 +65,7 @@ namespace KinectMocap
         private static Vector3 Horizontal(Vector3 v)
         {
             v.Y = 0f;
-            float l = v.Length();
+            float l = MathF.Sqrt(v.X * v.X + v.Z * v.Z);
             return l > 1e-6f && float.IsFinite(l) ? v / l : Vector3.Zero;
         }
     }
