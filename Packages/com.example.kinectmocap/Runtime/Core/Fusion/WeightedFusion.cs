@@ -304,6 +304,23 @@ namespace KinectMocap
                 for (int c = 0; c < clusters; c++)
                     cost[t * clusters + c] = SharesId(c, track) ? -1f : Vector3.DistanceSquared(track.LastHips, _centre[c]);
             }
+            // Shared ids first (cost -1, the least there is): the greedy loop below would take them one per pass in
+            // this same order (track, then cluster, first free), so this pass gives the same matching without
+            // rescanning every pair for each.
+            for (int t = 0; t < _tracks.Length; t++)
+            {
+                if (!_tracks[t].Active)
+                    continue;
+                for (int c = 0; c < clusters; c++)
+                {
+                    if (_clusterTrack[c] >= 0 || cost[t * clusters + c] != -1f)
+                        continue;
+                    _clusterTrack[c] = t;
+                    _trackCluster[t] = c;
+                    _trackTaken[t] = true;
+                    break;
+                }
+            }
             while (true)
             {
                 int bestC = -1, bestT = -1;
