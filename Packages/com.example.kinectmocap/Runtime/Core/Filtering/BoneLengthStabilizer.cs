@@ -25,8 +25,9 @@ namespace KinectMocap
         // Every segment's running median in one block, a lane per segment (joint j at lane _lane[j], -1 for a root),
         // lanes rounded up to whole SIMD vectors. _sorted holds Window + 1 rows of lanes: row i is each segment's
         // i-th smallest sample, +inf where it has fewer, and the last row +inf. _ring is each lane's samples in
-        // arrival order ([slot * lanes + lane]: segments usually record together, so one frame's slots share lines). _oldest and _value are this frame's sample leaving and arriving
-        // per lane, both +inf where a segment records nothing.
+        // arrival order ([slot * lanes + lane]: segments usually record together, so one frame's slots share lines).
+        // _oldest and _value are this frame's sample leaving and arriving per lane, both +inf where a segment records
+        // nothing.
         private readonly int[] _lane;
         private readonly int _lanes;
         private readonly bool _vectorized;
