@@ -1,4 +1,5 @@
 // Bodies moved from a sensor's capture space into the reference space, and where a body faces there.
+using System;
 using System.Numerics;
 
 namespace KinectMocap
@@ -25,10 +26,11 @@ namespace KinectMocap
 
         /// <summary>The horizontal unit direction the body faces as labelled (from the right-to-left lines of
         /// hips and shoulders, whichever are not NotTracked); false when neither line is usable.</summary>
-        public static bool TryForward(Body body, out Vector3 forward)
+        public static bool TryForward(Body body, out Vector3 forward) => TryForward(body.Positions, body.States, out forward);
+
+        /// <summary><see cref="TryForward(Body, out Vector3)"/> of a body's joint arrays (positions in any space).</summary>
+        public static bool TryForward(Vector3[] p, JointTrackingState[] s, out Vector3 forward)
         {
-            var p = body.Positions;
-            var s = body.States;
             var side = Vector3.Zero;
             if (s[(int)KinectV2Joint.HipLeft] != JointTrackingState.NotTracked && s[(int)KinectV2Joint.HipRight] != JointTrackingState.NotTracked)
                 side += Horizontal(p[(int)KinectV2Joint.HipLeft] - p[(int)KinectV2Joint.HipRight]);
@@ -36,7 +38,8 @@ namespace KinectMocap
                 side += Horizontal(p[(int)KinectV2Joint.ShoulderLeft] - p[(int)KinectV2Joint.ShoulderRight]);
             // Left-handed with +Y up: forward = up × (right-to-left) = (side.z, 0, -side.x).
             forward = new Vector3(side.Z, 0f, -side.X);
-            float l = forward.Length();
+            // Lengths of horizontal vectors as Length() rounds them (y² = +0 adds nothing), without its dot product.
+            float l = MathF.Sqrt(side.Z * side.Z + side.X * side.X);
             if (!(l > 1e-3f) || !float.IsFinite(l))
             {
                 forward = Vector3.Zero;
@@ -62,7 +65,7 @@ namespace KinectMocap
         private static Vector3 Horizontal(Vector3 v)
         {
             v.Y = 0f;
-            float l = v.Length();
+            float l = MathF.Sqrt(v.X * v.X + v.Z * v.Z);
             return l > 1e-6f && float.IsFinite(l) ? v / l : Vector3.Zero;
         }
     }
