@@ -69,6 +69,26 @@ namespace KinectMocap
             Array.Clear(_orientations, 0, MaxJoints);
         }
 
+        /// <summary><see cref="Clear"/> for a caller that then writes the position, state and confidence of every
+        /// joint below <paramref name="overwritten"/> (0..MaxJoints): those are left as they are, so they are not
+        /// stored twice; everything else ends as Clear leaves it.</summary>
+        internal void ClearAllBut(int overwritten)
+        {
+            TrackingId = 0;
+            IsTracked = false;
+            HasOrientations = false;
+            LeftHand = HandState.Unknown;
+            RightHand = HandState.Unknown;
+            FaceDetected = false;
+            for (int j = overwritten; j < MaxJoints; j++)
+            {
+                _positions[j] = Vector3.Zero;
+                _states[j] = JointTrackingState.NotTracked;
+                _confidences[j] = 0f;
+            }
+            Array.Clear(_orientations, 0, MaxJoints);
+        }
+
         public void CopyFrom(Body other)
         {
             TrackingId = other.TrackingId;

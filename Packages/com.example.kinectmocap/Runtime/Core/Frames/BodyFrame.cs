@@ -67,6 +67,19 @@ namespace KinectMocap
             return body;
         }
 
+        /// <summary><see cref="AddBody"/> for a caller that writes the position, state and confidence of every joint
+        /// below <paramref name="overwritten"/> before anyone reads them (fusion's output): those are not cleared
+        /// first (<see cref="Body.ClearAllBut"/>).</summary>
+        internal Body AddBody(int overwritten)
+        {
+            if (BodyCount == MaxBodies)
+                throw new InvalidOperationException($"a frame holds at most {MaxBodies} bodies");
+            EnsureCapacity(BodyCount + 1);
+            var body = _bodies[BodyCount++];
+            body.ClearAllBut(overwritten);
+            return body;
+        }
+
         /// <summary>The body with this tracking id, or null.</summary>
         public Body? FindBody(ulong trackingId)
         {

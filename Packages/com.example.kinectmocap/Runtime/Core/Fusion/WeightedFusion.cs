@@ -162,7 +162,8 @@ namespace KinectMocap
                 }
                 track.Missed = 0;
                 int index = frame.BodyCount;
-                FuseBody(c, track, frame.AddBody(), index, output);
+                // FuseTwo and FuseJoint write every joint's position, state and confidence.
+                FuseBody(c, track, frame.AddBody(Joints), index, output);
             }
         }
 
