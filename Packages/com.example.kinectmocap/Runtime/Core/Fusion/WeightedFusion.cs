@@ -49,6 +49,9 @@ namespace KinectMocap
         // which of that sensor's views joined one; track-to-cluster costs, [t * clusters + c]; each track's cluster.
         private readonly float[] _viewToCluster;
         private readonly bool[] _joined = new bool[MaxPerSensor];
+        // Each of that sensor's views' nearest free cluster within the gate (-1: none, or joined) and its squared distance.
+        private readonly int[] _rowCluster = new int[MaxPerSensor];
+        private readonly float[] _rowBest = new float[MaxPerSensor];
         private readonly float[] _trackCost;
         private readonly int[] _trackCluster = new int[BodyFrame.MaxBodies];
 
@@ -242,34 +245,41 @@ namespace KinectMocap
                     for (int c = 0; c < existing; c++)
                         d2[b * existing + c] = Vector3.DistanceSquared(_centre[c], hips);
                 }
-                while (existing > 0)
+                // Each view's nearest free cluster within the gate (ties: the later cluster), so a match costs a scan of
+                // six row minima (ties: the later view), not of every pair: the pair the full scan would pick. A match
+                // takes one cluster, so only the rows whose nearest it was look again.
+                int open = 0;
+                for (int b = 0; b < MaxPerSensor; b++)
                 {
-                    int bestC = -1, bestB = -1;
+                    _rowCluster[b] = -1;
+                    if (!_viewValid[first + b] || existing == 0)
+                        continue;
+                    RowMinimum(b, existing, k, gate2);
+                    open++;
+                }
+                while (open > 0)
+                {
+                    int bestB = -1;
                     float best = gate2;
                     for (int b = 0; b < MaxPerSensor; b++)
-                    {
-                        if (!_viewValid[first + b] || _joined[b])
-                            continue;
-                        for (int c = 0; c < existing; c++)
+                        if (_rowCluster[b] >= 0 && _rowBest[b] <= best)
                         {
-                            if (_members[c * _sensors + k] != NoView)
-                                continue;
-                            float d = d2[b * existing + c];
-                            if (d <= best)
-                            {
-                                best = d;
-                                bestC = c;
-                                bestB = b;
-                            }
+                            best = _rowBest[b];
+                            bestB = b;
                         }
-                    }
-                    if (bestC < 0)
+                    if (bestB < 0)
                         break;
+                    int bestC = _rowCluster[bestB];
                     int bestV = first + bestB;
                     _joined[bestB] = true;
+                    _rowCluster[bestB] = -1;
+                    open--;
                     _members[bestC * _sensors + k] = bestV;
                     _centre[bestC] = (_centre[bestC] * _memberCount[bestC] + _viewHips[bestV]) / (_memberCount[bestC] + 1);
                     _memberCount[bestC]++;
+                    for (int b = 0; b < MaxPerSensor; b++)
+                        if (_rowCluster[b] == bestC)
+                            RowMinimum(b, existing, k, gate2);
                 }
                 for (int b = 0; b < MaxPerSensor; b++)
                 {
@@ -284,6 +294,29 @@ namespace KinectMocap
                     _memberCount[c] = 1;
                 }
             }
+        }
+
+        /// <summary>View first + b's nearest cluster (of the first <paramref name="existing"/>) without a view of sensor
+        /// <paramref name="k"/>, within the gate, the later one on a tie; none is -1.</summary>
+        private void RowMinimum(int b, int existing, int k, float gate2)
+        {
+            var d2 = _viewToCluster;
+            int row = b * existing;
+            int bestC = -1;
+            float best = gate2;
+            for (int c = 0; c < existing; c++)
+            {
+                if (_members[c * _sensors + k] != NoView)
+                    continue;
+                float d = d2[row + c];
+                if (d <= best)
+                {
+                    best = d;
+                    bestC = c;
+                }
+            }
+            _rowCluster[b] = bestC;
+            _rowBest[b] = best;
         }
 
         /// <summary>Clusters to living tracks: a sensor's tracking id seen before wins, then the nearest hips
