@@ -329,6 +329,9 @@ namespace KinectMocap
             Array.Clear(_trackTaken, 0, _trackTaken.Length);
             float gate2 = _s.TrackGate * _s.TrackGate;
             var cost = _trackCost;
+            // Shared ids first (the least cost there is): a greedy loop over all pairs would take them one per pass in
+            // this same order (track, then cluster, first free), so this pass gives the same matching without
+            // rescanning every pair for each.
             for (int t = 0; t < _tracks.Length; t++)
             {
                 _trackCluster[t] = -1;
@@ -336,24 +339,24 @@ namespace KinectMocap
                 if (!track.Active)
                     continue;
                 for (int c = 0; c < clusters; c++)
-                    cost[t * clusters + c] = SharesId(c, track) ? -1f : Vector3.DistanceSquared(track.LastHips, _centre[c]);
-            }
-            // Shared ids first (cost -1, the least there is): the greedy loop below would take them one per pass in
-            // this same order (track, then cluster, first free), so this pass gives the same matching without
-            // rescanning every pair for each.
-            for (int t = 0; t < _tracks.Length; t++)
-            {
-                if (!_tracks[t].Active)
-                    continue;
-                for (int c = 0; c < clusters; c++)
                 {
-                    if (_clusterTrack[c] >= 0 || cost[t * clusters + c] != -1f)
+                    if (_clusterTrack[c] >= 0 || !SharesId(c, track))
                         continue;
                     _clusterTrack[c] = t;
                     _trackCluster[t] = c;
                     _trackTaken[t] = true;
                     break;
                 }
+            }
+            // Distances only for the tracks left: every cluster such a track shares an id with was taken above (clusters
+            // are never given back), so the loop below never reads those pairs.
+            for (int t = 0; t < _tracks.Length; t++)
+            {
+                var track = _tracks[t];
+                if (!track.Active || _trackTaken[t])
+                    continue;
+                for (int c = 0; c < clusters; c++)
+                    cost[t * clusters + c] = Vector3.DistanceSquared(track.LastHips, _centre[c]);
             }
             while (true)
             {
