@@ -107,6 +107,27 @@ namespace KinectMocap.Tests
             AssertSame(new Body(), reused, "reused slot");
         }
 
+        [TestCase(0)]
+        [TestCase(25)]
+        [TestCase(Body.MaxJoints)]
+        public void AddBodyOverwritten_ClearsAllButTheJointsTheCallerWrites(int overwritten)
+        {
+            var frame = new BodyFrame();
+            Fill(frame.AddBody(), 7);
+            frame.Clear();
+            // The slot held a body with every field set (Fill), so anything left uncleared shows below.
+            var body = frame.AddBody(overwritten);
+            Assert.That(frame.BodyCount, Is.EqualTo(1));
+            // What the caller writes next: the first joints' positions, states and confidences.
+            var expected = new Body();
+            for (int j = 0; j < overwritten; j++)
+            {
+                expected.SetJoint(j, new Vector3(1, j, 2), JointTrackingState.Inferred);
+                body.SetJoint(j, new Vector3(1, j, 2), JointTrackingState.Inferred);
+            }
+            AssertSame(expected, body, $"first {overwritten} joints written");
+        }
+
         [Test]
         public void FrameCopyFrom_CopiesHeaderAndBodies()
         {
