@@ -49,6 +49,9 @@ namespace KinectMocap
         // which of that sensor's views joined one; track-to-cluster costs, [t * clusters + c]; each track's cluster.
         private readonly float[] _viewToCluster;
         private readonly bool[] _joined = new bool[MaxPerSensor];
+        // Each of that sensor's views' nearest free cluster within the gate (-1: none, or joined) and its squared distance.
+        private readonly int[] _rowCluster = new int[MaxPerSensor];
+        private readonly float[] _rowBest = new float[MaxPerSensor];
         private readonly float[] _trackCost;
         private readonly int[] _trackCluster = new int[BodyFrame.MaxBodies];
 
@@ -162,7 +165,8 @@ namespace KinectMocap
                 }
                 track.Missed = 0;
                 int index = frame.BodyCount;
-                FuseBody(c, track, frame.AddBody(), index, output);
+                // FuseTwo and FuseJoint write every joint's position, state and confidence.
+                FuseBody(c, track, frame.AddBody(Joints), index, output);
             }
         }
 
@@ -241,34 +245,41 @@ namespace KinectMocap
                     for (int c = 0; c < existing; c++)
                         d2[b * existing + c] = Vector3.DistanceSquared(_centre[c], hips);
                 }
-                while (existing > 0)
+                // Each view's nearest free cluster within the gate (ties: the later cluster), so a match costs a scan of
+                // six row minima (ties: the later view), not of every pair: the pair the full scan would pick. A match
+                // takes one cluster, so only the rows whose nearest it was look again.
+                int open = 0;
+                for (int b = 0; b < MaxPerSensor; b++)
                 {
-                    int bestC = -1, bestB = -1;
+                    _rowCluster[b] = -1;
+                    if (!_viewValid[first + b] || existing == 0)
+                        continue;
+                    RowMinimum(b, existing, k, gate2);
+                    open++;
+                }
+                while (open > 0)
+                {
+                    int bestB = -1;
                     float best = gate2;
                     for (int b = 0; b < MaxPerSensor; b++)
-                    {
-                        if (!_viewValid[first + b] || _joined[b])
-                            continue;
-                        for (int c = 0; c < existing; c++)
+                        if (_rowCluster[b] >= 0 && _rowBest[b] <= best)
                         {
-                            if (_members[c * _sensors + k] != NoView)
-                                continue;
-                            float d = d2[b * existing + c];
-                            if (d <= best)
-                            {
-                                best = d;
-                                bestC = c;
-                                bestB = b;
-                            }
+                            best = _rowBest[b];
+                            bestB = b;
                         }
-                    }
-                    if (bestC < 0)
+                    if (bestB < 0)
                         break;
+                    int bestC = _rowCluster[bestB];
                     int bestV = first + bestB;
                     _joined[bestB] = true;
+                    _rowCluster[bestB] = -1;
+                    open--;
                     _members[bestC * _sensors + k] = bestV;
                     _centre[bestC] = (_centre[bestC] * _memberCount[bestC] + _viewHips[bestV]) / (_memberCount[bestC] + 1);
                     _memberCount[bestC]++;
+                    for (int b = 0; b < MaxPerSensor; b++)
+                        if (_rowCluster[b] == bestC)
+                            RowMinimum(b, existing, k, gate2);
                 }
                 for (int b = 0; b < MaxPerSensor; b++)
                 {
@@ -285,6 +296,29 @@ namespace KinectMocap
             }
         }
 
+        /// <summary>View first + b's nearest cluster (of the first <paramref name="existing"/>) without a view of sensor
+        /// <paramref name="k"/>, within the gate, the later one on a tie; none is -1.</summary>
+        private void RowMinimum(int b, int existing, int k, float gate2)
+        {
+            var d2 = _viewToCluster;
+            int row = b * existing;
+            int bestC = -1;
+            float best = gate2;
+            for (int c = 0; c < existing; c++)
+            {
+                if (_members[c * _sensors + k] != NoView)
+                    continue;
+                float d = d2[row + c];
+                if (d <= best)
+                {
+                    best = d;
+                    bestC = c;
+                }
+            }
+            _rowCluster[b] = bestC;
+            _rowBest[b] = best;
+        }
+
         /// <summary>Clusters to living tracks: a sensor's tracking id seen before wins, then the nearest hips
         /// within TrackGate, greedily; the clusters left start new tracks while there is room for six.</summary>
         private void AssignTracks()
@@ -295,6 +329,9 @@ namespace KinectMocap
             Array.Clear(_trackTaken, 0, _trackTaken.Length);
             float gate2 = _s.TrackGate * _s.TrackGate;
             var cost = _trackCost;
+            // Shared ids first (the least cost there is): a greedy loop over all pairs would take them one per pass in
+            // this same order (track, then cluster, first free), so this pass gives the same matching without
+            // rescanning every pair for each.
             for (int t = 0; t < _tracks.Length; t++)
             {
                 _trackCluster[t] = -1;
@@ -302,24 +339,24 @@ namespace KinectMocap
                 if (!track.Active)
                     continue;
                 for (int c = 0; c < clusters; c++)
-                    cost[t * clusters + c] = SharesId(c, track) ? -1f : Vector3.DistanceSquared(track.LastHips, _centre[c]);
-            }
-            // Shared ids first (cost -1, the least there is): the greedy loop below would take them one per pass in
-            // this same order (track, then cluster, first free), so this pass gives the same matching without
-            // rescanning every pair for each.
-            for (int t = 0; t < _tracks.Length; t++)
-            {
-                if (!_tracks[t].Active)
-                    continue;
-                for (int c = 0; c < clusters; c++)
                 {
-                    if (_clusterTrack[c] >= 0 || cost[t * clusters + c] != -1f)
+                    if (_clusterTrack[c] >= 0 || !SharesId(c, track))
                         continue;
                     _clusterTrack[c] = t;
                     _trackCluster[t] = c;
                     _trackTaken[t] = true;
                     break;
                 }
+            }
+            // Distances only for the tracks left: every cluster such a track shares an id with was taken above (clusters
+            // are never given back), so the loop below never reads those pairs.
+            for (int t = 0; t < _tracks.Length; t++)
+            {
+                var track = _tracks[t];
+                if (!track.Active || _trackTaken[t])
+                    continue;
+                for (int c = 0; c < clusters; c++)
+                    cost[t * clusters + c] = Vector3.DistanceSquared(track.LastHips, _centre[c]);
             }
             while (true)
             {
