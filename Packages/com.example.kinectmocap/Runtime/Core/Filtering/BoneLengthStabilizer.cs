@@ -42,6 +42,9 @@ namespace KinectMocap
         private readonly int[] _laneJoint;
         private readonly int[] _laneParent;
         private readonly int[] _orderLane;
+        // By place in that order: the lane's child and parent joints (one lookup, not two, on the placement chain).
+        private readonly int[] _orderJoint;
+        private readonly int[] _orderParent;
         private readonly float[] _dx;
         private readonly float[] _dy;
         private readonly float[] _dz;
@@ -84,6 +87,13 @@ namespace KinectMocap
                 int j = jointSet.TopologicalOrder[k];
                 if (_lane[j] >= 0)
                     _orderLane[at++] = _lane[j];
+            }
+            _orderJoint = new int[segments];
+            _orderParent = new int[segments];
+            for (int k = 0; k < segments; k++)
+            {
+                _orderJoint[k] = _laneJoint[_orderLane[k]];
+                _orderParent[k] = _laneParent[_orderLane[k]];
             }
             _dx = new float[_lanes];
             _dy = new float[_lanes];
@@ -149,61 +159,50 @@ namespace KinectMocap
             int segments = laneJoint.Length;
             int window = Window;
 
-            // Pass 1: every segment's offset, by lane, as three rows of floats (padding lanes stay 0).
-            for (int l = 0; l < segments; l++)
-            {
-                var offset = positions[laneJoint[l]] - positions[laneParent[l]];
-                dx[l] = offset.X;
-                dy[l] = offset.Y;
-                dz[l] = offset.Z;
-            }
-
-            // Pass 2: their lengths at once, (x² + y²) + z² rounded as Vector3.Length rounds it (so a sample is
-            // the length the caller measures).
-            if (_vectorized)
-            {
-                var x = MemoryMarshal.Cast<float, Vector<float>>(dx.AsSpan());
-                var y = MemoryMarshal.Cast<float, Vector<float>>(dy.AsSpan());
-                var z = MemoryMarshal.Cast<float, Vector<float>>(dz.AsSpan());
-                var d = MemoryMarshal.Cast<float, Vector<float>>(length.AsSpan());
-                for (int g = 0; g < d.Length; g++)
-                    d[g] = Vector.SquareRoot(x[g] * x[g] + y[g] * y[g] + z[g] * z[g]);
-            }
-            else
-                for (int l = 0; l < segments; l++)
-                    length[l] = MathF.Sqrt(dx[l] * dx[l] + dy[l] * dy[l] + dz[l] * dz[l]);
-
-            // Pass 3: the samples recorded (both ends Tracked, a length > 0 and finite) go into their rings and are
-            // staged for the sweep with the samples they replace (+inf while a window fills: the first padding row
-            // goes instead); which joints get placed (not NotTracked, a finite offset).
+            // Pass 1, a segment at a time: its offset (child - parent) as three rows of floats (padding lanes stay 0) and
+            // its length, (x² + y²) + z² rounded as Vector3.Length rounds it (so a sample is the length the caller
+            // measures); whether its joint gets placed (not NotTracked, a finite offset: a finite one whose length
+            // overflows is placed unscaled); and the sample it records (both ends Tracked, a length > 0 and finite) put
+            // into its ring and staged for the sweep with the sample it replaces (+inf while a window fills: the first
+            // padding row goes instead). One loop, so the ring's row (last touched a window ago) is asked for early.
             var ring = _ring;
             var next = _next;
             var count = _count;
             var place = _place;
             int lanes = _lanes;
+            // Whether every segment now holds the same number of samples (the usual case once the windows fill): the
+            // medians are then whole rows of the sorted block.
+            bool uniform = segments == lanes;
             for (int l = 0; l < segments; l++)
             {
-                float d = length[l];
-                var state = states[laneJoint[l]];
+                int child = laneJoint[l], parent = laneParent[l];
+                var offset = positions[child] - positions[parent];
+                float ox = offset.X, oy = offset.Y, oz = offset.Z;
+                float d = MathF.Sqrt(ox * ox + oy * oy + oz * oz);
+                dx[l] = ox;
+                dy[l] = oy;
+                dz[l] = oz;
+                length[l] = d;
+                var state = states[child];
+                place[l] = state != JointTrackingState.NotTracked && Rotations.IsFinite(offset);
                 float o = float.PositiveInfinity, v = float.PositiveInfinity;
+                int n = count[l];
                 if (d > 0f && d < float.PositiveInfinity && state == JointTrackingState.Tracked
-                    && states[laneParent[l]] == JointTrackingState.Tracked)
+                    && states[parent] == JointTrackingState.Tracked)
                 {
-                    int n = count[l];
                     int at = next[l];
                     int slot = at * lanes + l;
                     if (n == window)
                         o = ring[slot];
                     else
-                        count[l] = n + 1;
+                        count[l] = ++n;
                     v = d;
                     ring[slot] = d;
                     next[l] = at + 1 == window ? 0 : at + 1;
                 }
+                uniform &= n == count[0];
                 oldest[l] = o;
                 value[l] = v;
-                place[l] = state != JointTrackingState.NotTracked
-                    && (d < float.PositiveInfinity || Rotations.IsFinite(new Vector3(dx[l], dy[l], dz[l])));
             }
 
             // Pass 4: every segment's sorted samples updated at once.
@@ -216,12 +215,35 @@ namespace KinectMocap
             // a finite zero-length or overflowing offset, or a segment without samples, is kept as it is.
             var sorted = _sorted;
             var median = _median;
-            for (int l = 0; l < segments; l++)
+            if (uniform && _vectorized)
             {
-                int n = count[l];
-                int mid = (n >> 1) * lanes + l;
-                median[l] = n == 0 ? 0f : (n & 1) == 1 ? sorted[mid] : 0.5f * (sorted[mid - lanes] + sorted[mid]);
+                // The same count everywhere: the medians are row n / 2 (or the mean of rows n / 2 - 1 and n / 2), read
+                // a vector at a time as the sweep just wrote them (lane by lane, the loads wait on those stores).
+                int n = count[0];
+                var s = MemoryMarshal.Cast<float, Vector<float>>(sorted.AsSpan());
+                var m = MemoryMarshal.Cast<float, Vector<float>>(median.AsSpan());
+                int groups = m.Length;
+                int mid = (n >> 1) * groups;
+                if (n == 0)
+                    for (int g = 0; g < groups; g++)
+                        m[g] = Vector<float>.Zero;
+                else if ((n & 1) == 1)
+                    for (int g = 0; g < groups; g++)
+                        m[g] = s[mid + g];
+                else
+                {
+                    var half = new Vector<float>(0.5f);
+                    for (int g = 0; g < groups; g++)
+                        m[g] = half * (s[mid - groups + g] + s[mid + g]);
+                }
             }
+            else
+                for (int l = 0; l < segments; l++)
+                {
+                    int n = count[l];
+                    int mid = (n >> 1) * lanes + l;
+                    median[l] = n == 0 ? 0f : (n & 1) == 1 ? sorted[mid] : 0.5f * (sorted[mid - lanes] + sorted[mid]);
+                }
             if (_vectorized)
             {
                 var x = MemoryMarshal.Cast<float, Vector<float>>(dx.AsSpan());
@@ -257,11 +279,13 @@ namespace KinectMocap
 
             // Pass 6, parents first: each placed joint at its parent's corrected position plus its scaled offset.
             var orderLane = _orderLane;
+            var orderJoint = _orderJoint;
+            var orderParent = _orderParent;
             for (int k = 0; k < orderLane.Length; k++)
             {
                 int l = orderLane[k];
                 if (place[l])
-                    positions[laneJoint[l]] = positions[laneParent[l]] + new Vector3(dx[l], dy[l], dz[l]);
+                    positions[orderJoint[k]] = positions[orderParent[k]] + new Vector3(dx[l], dy[l], dz[l]);
             }
         }
 
