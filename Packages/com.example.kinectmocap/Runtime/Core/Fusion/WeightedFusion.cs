@@ -201,6 +201,15 @@ namespace KinectMocap
             }
         }
 
+        /// <summary>Vector3.DistanceSquared's (x² + y²) + z², the same bits, by multiply and adds: its dot-product
+        /// instruction is slow on the Zen cores this is measured on.</summary>
+        private static float Distance2(Vector3 a, Vector3 b)
+        {
+            var delta = a - b;
+            var square = delta * delta;
+            return square.X + square.Y + square.Z;
+        }
+
         /// <summary>SpineBase when seen, else the mean of the joints that are.</summary>
         private static bool TryHips(Vector3[] positions, JointTrackingState[] states, out Vector3 hips)
         {
@@ -243,7 +252,7 @@ namespace KinectMocap
                         continue;
                     var hips = _viewHips[first + b];
                     for (int c = 0; c < existing; c++)
-                        d2[b * existing + c] = Vector3.DistanceSquared(_centre[c], hips);
+                        d2[b * existing + c] = Distance2(_centre[c], hips);
                 }
                 // Each view's nearest free cluster within the gate (ties: the later cluster), so a match costs a scan of
                 // six row minima (ties: the later view), not of every pair: the pair the full scan would pick. A match
@@ -356,7 +365,7 @@ namespace KinectMocap
                 if (!track.Active || _trackTaken[t])
                     continue;
                 for (int c = 0; c < clusters; c++)
-                    cost[t * clusters + c] = Vector3.DistanceSquared(track.LastHips, _centre[c]);
+                    cost[t * clusters + c] = Distance2(track.LastHips, _centre[c]);
             }
             while (true)
             {
@@ -527,7 +536,7 @@ namespace KinectMocap
                     : _s.SideWeight + (_s.BackWeight - _s.SideWeight) * -facing;
                 // One distance per view (its hips): a body's joints are within about ±0.5 m of it, and the
                 // weight is a noise model, not a measurement.
-                float ratio = _s.ReferenceDistance / MathF.Max(Vector3.Distance(_viewHips[v], _poses[k].Position), 1e-3f);
+                float ratio = _s.ReferenceDistance / MathF.Max(MathF.Sqrt(Distance2(_viewHips[v], _poses[k].Position)), 1e-3f);
                 float power = _s.DistanceExponent == 4f ? ratio * ratio * ratio * ratio : MathF.Pow(ratio, _s.DistanceExponent);
                 _viewDistance[v] = MathF.Min(4f, MathF.Max(1f / 16f, power));
             }
