@@ -178,7 +178,8 @@ namespace KinectMocap
                 int child = laneJoint[l], parent = laneParent[l];
                 var offset = positions[child] - positions[parent];
                 float ox = offset.X, oy = offset.Y, oz = offset.Z;
-                float d = MathF.Sqrt(ox * ox + oy * oy + oz * oz);
+                float square = ox * ox + oy * oy + oz * oz;
+                float d = MathF.Sqrt(square);
                 dx[l] = ox;
                 dy[l] = oy;
                 dz[l] = oz;
@@ -187,7 +188,9 @@ namespace KinectMocap
                 place[l] = state != JointTrackingState.NotTracked && Rotations.IsFinite(offset);
                 float o = float.PositiveInfinity, v = float.PositiveInfinity;
                 int n = count[l];
-                if (d > 0f && d < float.PositiveInfinity && state == JointTrackingState.Tracked
+                // The length's square decides (the same test: the square root keeps > 0 and < +inf), so the branch
+                // need not wait for the root.
+                if (square > 0f && square < float.PositiveInfinity && state == JointTrackingState.Tracked
                     && states[parent] == JointTrackingState.Tracked)
                 {
                     int at = next[l];
