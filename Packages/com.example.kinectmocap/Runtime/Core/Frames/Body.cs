@@ -57,12 +57,7 @@ namespace KinectMocap
 
         public void Clear()
         {
-            TrackingId = 0;
-            IsTracked = false;
-            HasOrientations = false;
-            LeftHand = HandState.Unknown;
-            RightHand = HandState.Unknown;
-            FaceDetected = false;
+            ClearFlags();
             Array.Clear(_positions, 0, MaxJoints);
             Array.Clear(_states, 0, MaxJoints);
             Array.Clear(_confidences, 0, MaxJoints);
@@ -74,12 +69,7 @@ namespace KinectMocap
         /// stored twice; everything else ends as Clear leaves it.</summary>
         internal void ClearAllBut(int overwritten)
         {
-            TrackingId = 0;
-            IsTracked = false;
-            HasOrientations = false;
-            LeftHand = HandState.Unknown;
-            RightHand = HandState.Unknown;
-            FaceDetected = false;
+            ClearFlags();
             for (int j = overwritten; j < MaxJoints; j++)
             {
                 _positions[j] = Vector3.Zero;
@@ -87,6 +77,16 @@ namespace KinectMocap
                 _confidences[j] = 0f;
             }
             Array.Clear(_orientations, 0, MaxJoints);
+        }
+
+        private void ClearFlags()
+        {
+            TrackingId = 0;
+            IsTracked = false;
+            HasOrientations = false;
+            LeftHand = HandState.Unknown;
+            RightHand = HandState.Unknown;
+            FaceDetected = false;
         }
 
         public void CopyFrom(Body other)
