@@ -72,8 +72,8 @@ namespace KinectMocap.Benchmarks
         }
 
         /// <summary>The floor: per driven bone, the from-to rotation of its rest direction onto the
-        /// tracked segment and one product composing it onto the parent, on the same bodies. The from-to
-        /// is the cheapest the core has (rest length known, as the solver uses it), so the ratio is fair.</summary>
+        /// tracked segment and one product composing it onto the parent, on the same bodies, by the solver's
+        /// own primitive for exactly that (rest length known, normalised after the product), so the ratio is fair.</summary>
         [Benchmark(Baseline = true)]
         public Quaternion Baseline()
         {
@@ -82,7 +82,7 @@ namespace KinectMocap.Benchmarks
             for (int i = 0; i < _start.Length; i++)
             {
                 var parent = _parent[i] >= 0 ? world[_parent[i]] : Quaternion.Identity;
-                world[i] = Rotations.FromTo(_restDirection[i], _restLength[i], p[_end[i]] - p[_start[i]]) * parent;
+                world[i] = Rotations.FromToTimes(_restDirection[i], _restLength[i], p[_end[i]] - p[_start[i]], parent);
             }
             return world[world.Length - 1];
         }

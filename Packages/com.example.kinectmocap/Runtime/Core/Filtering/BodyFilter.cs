@@ -117,7 +117,8 @@ namespace KinectMocap
                     _positionGap[j] = 0f;
                     ref readonly var p = ref state == JointTrackingState.Tracked ? ref _tracked[j] : ref _inferred[j];
                     // 1/dt and the derivative's α are the same for every joint of a frame that has no
-                    // gap behind it and shares the derivative cutoff: computed once, not per joint.
+                    // gap behind it and shares the derivative cutoff: recomputed only when the step or the
+                    // cutoff differs from the previous joint's (a gap, or a switch between Tracked and Inferred).
                     if (step != cachedStep || p.DerivativeCutoff != cachedCutoff)
                     {
                         cachedStep = step;

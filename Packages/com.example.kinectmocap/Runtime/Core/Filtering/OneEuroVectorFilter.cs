@@ -44,7 +44,7 @@ namespace KinectMocap
         /// <summary>Step for an initialized filter, a finite sample and a positive finite dt, with the
         /// per-frame constants 1/dt and the derivative's α (the same for every joint stepped over the
         /// same dt with the same derivative cutoff) computed by the caller.</summary>
-        internal Vector3 StepInitialized(Vector3 x, float dt, float inverseDt, float derivativeAlpha, in OneEuroParameters parameters)
+        private Vector3 StepInitialized(Vector3 x, float dt, float inverseDt, float derivativeAlpha, in OneEuroParameters parameters)
         {
             var derivative = SmoothedDerivative(x, inverseDt, derivativeAlpha);
             float alpha = OneEuroFilter.Alpha(parameters.MinCutoff + parameters.Beta * MathF.Sqrt(Rotations.Dot(derivative, derivative)), dt);

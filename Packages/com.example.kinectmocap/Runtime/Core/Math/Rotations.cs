@@ -36,31 +36,12 @@ namespace KinectMocap
             return FromToPrecise(from, to);
         }
 
-        /// <summary>FromTo for a <paramref name="from"/> whose length is known (a rest vector turned by
-        /// unit rotations): |f x t, |f||t| + f.t|² = 2 |f||t| (|f||t| + f.t), so the normalisation
-        /// needs no four-component dot product and |f| no square root. Same result as FromTo to float
-        /// rounding; the cases FromTo sends to its double path go there too.</summary>
-        [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
-        internal static Quaternion FromTo(Vector3 from, float fromLength, Vector3 to)
-        {
-            float lt = Dot(to, to);
-            if (fromLength > 1e-3f && fromLength < 1e15f && lt > 1e-6f && lt < 1e30f)
-            {
-                float l = fromLength * MathF.Sqrt(lt);
-                float d = Dot(from, to);
-                if (d > -0.9f * l)
-                {
-                    float w = l + d;
-                    float inv = 1f / MathF.Sqrt(2f * l * w);
-                    return new Quaternion(Vector3.Cross(from, to) * inv, w * inv);
-                }
-            }
-            return FromToPrecise(from, to);
-        }
-
-        /// <summary>FromTo(from, fromLength, to) * right, with the from-to's normalisation applied after
-        /// the product (a product is linear in each factor): the product need not wait for the square
-        /// root and division, which run beside it, so the chain through a bone is shorter.</summary>
+        /// <summary>FromTo(from, to) * right for a <paramref name="from"/> whose length is known (a rest vector
+        /// turned by unit rotations): |f x t, |f||t| + f.t|² = 2 |f||t| (|f||t| + f.t), so the normalisation needs
+        /// no four-component dot product and |f| no square root, and it is applied after the product (a
+        /// product is linear in each factor), so the product need not wait for the square root and division,
+        /// which run beside it: the chain through a bone is shorter. The cases FromTo sends to its double
+        /// path go there too, and so do lengths whose product would overflow the normalisation.</summary>
         [System.Runtime.CompilerServices.MethodImpl(System.Runtime.CompilerServices.MethodImplOptions.AggressiveInlining)]
         internal static Quaternion FromToTimes(Vector3 from, float fromLength, Vector3 to, Quaternion right)
         {
@@ -69,7 +50,8 @@ namespace KinectMocap
             {
                 float l = fromLength * MathF.Sqrt(lt);
                 float d = Dot(from, to);
-                if (d > -0.9f * l)
+                // 2 l (l + d) stays finite below l = 1e18.
+                if (d > -0.9f * l && l < 1e18f)
                 {
                     float w = l + d;
                     float inv = 1f / MathF.Sqrt(2f * l * w);
@@ -369,7 +351,7 @@ namespace KinectMocap
             return (float)Math.Atan2(Math.Sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
         }
 
-        // x * 0 is NaN for an infinite or NaN x and ±0 otherwise: one vector compare instead of three branches.
+        // x * 0 is NaN for an infinite or NaN x and ±0 otherwise: one vector compare instead of three branches (where the JIT treats Vector3 as SIMD, as RyuJIT does).
         public static bool IsFinite(Vector3 v) => v * 0f == Vector3.Zero;
 
         public static bool IsFinite(Quaternion q) =>

@@ -298,7 +298,7 @@ namespace KinectMocap
                 // Every solved world rotation is a product of unit quaternions made this frame, unit to
                 // within a few float ulps per level (~1e-6 at the hands), so neither it nor the local
                 // rotation is normalised again: a normalisation's latency would sit on the chain from
-                // the hips to the hands. Only rotations carried over from earlier frames are normalised.
+                // the hips to the hands. World rotations carried over from earlier frames (held, eased) are normalised.
                 // frame * conj(frame) * world is world: take it as solved, so the children's frames wait
                 // on one product less; the local rotation is then off the parent-to-child critical path.
                 var local = Quaternion.Conjugate(frame) * world;

@@ -73,23 +73,26 @@ namespace KinectMocap.Tests
         }
 
         [Test]
-        public void FromToWithKnownLength_MatchesTheMinimalRotation_Bulk()
+        public void FromToTimesWithKnownLength_IsTheMinimalRotationThenTheRightFactor_Bulk()
         {
-            // The solver's from-to takes |from| as given (a rest vector turned by unit rotations); the
-            // same eight kinds of pair as FromTo, the length worked out in double, not by the code under test.
+            // The solver's from-to takes |from| as given (a rest vector turned by unit rotations) and composes a
+            // right factor; the same eight kinds of pair as FromTo, the length worked out in double, not by the
+            // code under test. Taking the right factor off again must leave the minimal rotation.
             var rng = new Random(1003);
             for (int i = 0; i < Cases; i++)
             {
                 RandomPair(rng, i, out var from, out var to);
-                var q = Rotations.FromTo(from, (float)Length(from), to);
-                string at = $"case {i}: from {from:R} to {to:R} gave {q:R}";
-                Assert.That(Rotations.IsFinite(q), Is.True, at);
+                var right = Quaternion.Normalize(new Quaternion((float)(rng.NextDouble() - 0.5), (float)(rng.NextDouble() - 0.5), (float)(rng.NextDouble() - 0.5), (float)(rng.NextDouble() - 0.5)));
+                var product = Rotations.FromToTimes(from, (float)Length(from), to, right);
+                var q = product * Quaternion.Conjugate(right);
+                string at = $"case {i}: from {from:R} to {to:R} gave {product:R}";
+                Assert.That(Rotations.IsFinite(product), Is.True, at);
                 if (!(Length(from) > 1e-6) || !(Length(to) > 1e-6))
                 {
-                    Assert.That(q, Is.EqualTo(Quaternion.Identity), at);
+                    Assert.That(Quaternion.Dot(product, right), Is.EqualTo(1f).Within(1e-6f), at);
                     continue;
                 }
-                Assert.That(Length(q), Is.EqualTo(1.0).Within(1e-6), at);
+                Assert.That(Length(product), Is.EqualTo(1.0).Within(1e-6), at);
                 Assert.That(AngleAfterRotation(q, from, to), Is.LessThan(1e-5), at);
                 Assert.That(RotationAngle(q), Is.EqualTo(Angle(from, to)).Within(1e-5), at);
                 var v = new Vector3(q.X, q.Y, q.Z);
@@ -97,6 +100,18 @@ namespace KinectMocap.Tests
                 Assert.That(Math.Abs(Dot(v, to)) / Length(to), Is.LessThan(1e-6), at);
             }
         }
+
+        [Test]
+        public void FromToTimes_HugeVectors_StayFiniteAndUnit()
+        {
+            var from = new Vector3(3e14f, 0f, 0f);
+            var to = new Vector3(0f, 2e14f, 0f);
+            var q = Rotations.FromToTimes(from, from.Length(), to, Quaternion.Identity);
+            Assert.That(Rotations.IsFinite(q), Is.True);
+            Assert.That((double)q.Length(), Is.EqualTo(1.0).Within(1e-6));
+            Assert.That(Rotations.Angle(Vector3.Transform(Vector3.UnitX, q), Vector3.UnitY), Is.LessThan(1e-5));
+        }
+
 
         [Test]
         public void FromTo_HandWorked()
