@@ -18,7 +18,6 @@ namespace KinectMocap
         /// enough to follow a second person stepping into the same tracking slot.</summary>
         public const int DefaultWindow = 61;
 
-        private readonly JointSet _jointSet;
         private ulong _trackingId;
         private bool _hasBody;
 
@@ -61,7 +60,8 @@ namespace KinectMocap
         /// (Unity's Mono and IL2CPP run Vector&lt;T&gt; in software); tests run both.</param>
         internal BoneLengthStabilizer(JointSet jointSet, int window, bool vectorized)
         {
-            _jointSet = jointSet ?? throw new ArgumentNullException(nameof(jointSet));
+            if (jointSet == null)
+                throw new ArgumentNullException(nameof(jointSet));
             if (window < 1)
                 throw new ArgumentOutOfRangeException(nameof(window), window, "window must hold at least one frame");
             Window = window;
@@ -159,7 +159,7 @@ namespace KinectMocap
             int segments = laneJoint.Length;
             int window = Window;
 
-            // Pass 1, a segment at a time: its offset (child - parent) as three rows of floats (padding lanes stay 0) and
+            // Step 1, a segment at a time: its offset (child - parent) as three rows of floats (padding lanes stay 0) and
             // its length, (x² + y²) + z² rounded as Vector3.Length rounds it (so a sample is the length the caller
             // measures); whether its joint gets placed (not NotTracked, a finite offset: a finite one whose length
             // overflows is placed unscaled); and the sample it records (both ends Tracked, a length > 0 and finite) put
@@ -208,13 +208,13 @@ namespace KinectMocap
                 value[l] = v;
             }
 
-            // Pass 4: every segment's sorted samples updated at once.
+            // Step 2: every segment's sorted samples updated at once (the sweep, below).
             if (_vectorized)
                 SweepVectors();
             else
                 SweepLanes();
 
-            // Pass 5: each offset scaled to its median where it was measured (> 0, finite) and there are samples;
+            // Step 3: each offset scaled to its median where it was measured (> 0, finite) and there are samples;
             // a finite zero-length or overflowing offset, or a segment without samples, is kept as it is.
             var sorted = _sorted;
             var median = _median;
@@ -280,7 +280,7 @@ namespace KinectMocap
                     }
                 }
 
-            // Pass 6, parents first: each placed joint at its parent's corrected position plus its scaled offset.
+            // Step 4, parents first: each placed joint at its parent's corrected position plus its scaled offset.
             var orderLane = _orderLane;
             var orderJoint = _orderJoint;
             var orderParent = _orderParent;

@@ -43,7 +43,20 @@ namespace KinectMocap
         /// tracking state, so without the snap a frame read at its own timestamp would borrow its neighbour's
         /// state — and the result would depend on whether the next frame exists yet: the hub fuses a reference
         /// frame as soon as it arrives, offline fusion with the whole recording at hand.</summary>
-        public long SnapTicks { get; set; } = DefaultSnapTicks;
+        /// <exception cref="ArgumentOutOfRangeException">Negative, or more than half a nominal frame (an instant
+        /// that far from every frame reads nothing).</exception>
+        public long SnapTicks
+        {
+            get => _snapTicks;
+            set
+            {
+                if (value < 0 || value > _halfFrame)
+                    throw new ArgumentOutOfRangeException(nameof(value), value, $"the snap must be 0 to half a frame ({_halfFrame} ticks)");
+                _snapTicks = value;
+            }
+        }
+
+        private long _snapTicks = DefaultSnapTicks;
 
         /// <summary>0.1 ms.</summary>
         public const long DefaultSnapTicks = 1_000;

@@ -91,6 +91,8 @@ namespace KinectMocap.Tests
             Assert.That(stream.TrySample(4 * Frame - 10, output), Is.True);
             Assert.That(output.Bodies[0].States[7], Is.EqualTo(JointTrackingState.Inferred));
             Assert.That(output.Bodies[0].Positions[7].X, Is.EqualTo(4 * Frame / 1e7f).Within(1e-6f));
+            Assert.Throws<System.ArgumentOutOfRangeException>(() => stream.SnapTicks = -1);
+            Assert.Throws<System.ArgumentOutOfRangeException>(() => stream.SnapTicks = Frame / 2 + 1);
             // The same instant read with the next frame not yet recorded (as the hub reads a reference frame that
             // just arrived) and with it (offline) gives the same frame.
             var partial = Moving(0, 4);
