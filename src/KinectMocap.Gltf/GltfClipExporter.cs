@@ -121,11 +121,12 @@ namespace KinectMocap.Gltf
 
         /// <summary>Writes the model as SaveGLB does, in less memory on a long take: the channels'
         /// buffers merged here, in place (with more than one buffer SaveGLB works on a deep clone and merges
-        /// that), and the file written straight to disk rather than through a copy of it in memory. The bytes
-        /// are SaveGLB's (CliBakeMemoryTests, GltfSaveTests).</summary>
+        /// that) and each copied once (<see cref="GlbBufferMerge"/>), and the file written straight to disk
+        /// rather than through a copy of it in memory. The bytes are SaveGLB's (CliBakeMemoryTests,
+        /// GlbBufferMergeTests).</summary>
         private static void Save(ModelRoot model, string path)
         {
-            model.MergeBuffers();
+            GlbBufferMerge.Merge(model);
             // The channels' own buffers are garbage now, as large as the merged one: collected before the
             // write allocates, they are not resident beside it (measured: 10-minute take 101 -> 83 MB peak).
             GC.Collect();
