@@ -39,6 +39,17 @@ namespace KinectMocap
                     needed[sk.GetParent(j)] = true;
             }
 
+            // A joint's world rotations (exact and as played) are read only by its children: each pair is let go
+            // after its last needed child, so only the open branches' tracks are held (32 bytes a frame each;
+            // all of them at once were 0.8 KB a frame for the mannequin, the peak of a long glb bake).
+            var lastChild = new int[joints];
+            for (int j = 0; j < joints; j++)
+            {
+                lastChild[j] = -1;
+                int parent = sk.GetParent(j);
+                if (needed[j] && parent >= 0)
+                    lastChild[parent] = j;
+            }
             var truth = new Quaternion[joints][];
             var played = new Quaternion[joints][];
             var target = new Quaternion[n];
@@ -61,6 +72,7 @@ namespace KinectMocap
                         exact[i] = p < 0 ? rest : truth[p][i] * rest;
                         seen[i] = p < 0 ? rest : played[p][i] * rest;
                     }
+                    Release(j, p);
                     continue;
                 }
 
@@ -85,8 +97,18 @@ namespace KinectMocap
                     worst = Math.Max(worst, Rotations.Angle(seen[i], exact[i]));
                     maxLocal = Math.Max(maxLocal, Rotations.Angle(q, locals[i]));
                 }
+                Release(j, p);
             }
             return worst;
+
+            // After joint j: its parent's tracks once j was the parent's last child, and j's own when it has none.
+            void Release(int j, int p)
+            {
+                if (p >= 0 && lastChild[p] == j)
+                    truth[p] = played[p] = null!;
+                if (lastChild[j] < 0)
+                    truth[j] = played[j] = null!;
+            }
         }
 
         /// <summary>Per frame, the rotation halfway between the two: keyed there, a curve starts each
