@@ -179,17 +179,16 @@ namespace KinectMocap.Cli
             if (!File.Exists(inputPath))
                 throw new CliException($"{inputPath}: no such file");
             var avatar = AvatarLoader.Load(avatarSpec, height, unitScale, out string avatarText, map ?? AvatarMap.None, context);
-            var input = RecordingInput.Read(inputPath);
+            // A take stays encoded (150 bytes a frame) and is decoded frame by frame into the pick; other
+            // formats are read as frames, which the solve lets go once it has picked the bodies.
+            var input = RecordingInput.Read(inputPath, packTake: true);
             input.WarnIfDamaged(context);
-            var recording = input.Recording;
             if (settings.Selection == BodySelection.TrackingId)
-                OfflineBaker.RequireBody(recording, settings.TrackingId, inputPath);
+                OfflineBaker.RequireBody(input, settings.TrackingId, inputPath);
             var edits = useEdits ? LoadEdits(context, input) : null;
 
-            // The solve empties the recording's frame list once it has picked the bodies (about 1.3 KB a
-            // frame that would otherwise be held through smoothing, solving and export).
-            var read = new ReadSummary(recording);
-            SolvedTake? solved = Solve(context, recording, avatar, settings, edits);
+            var read = new ReadSummary(input);
+            SolvedTake? solved = Solve(context, input, avatar, settings, edits);
             var done = new SolveSummary(solved);
             ReleaseGarbage();
             BakedClip? clip = null;
@@ -247,25 +246,30 @@ namespace KinectMocap.Cli
             if (!File.Exists(path))
                 return null;
             var edits = EditList.Load(path);
-            foreach (var problem in edits.Validate(input.Recording.Frames.Count))
+            foreach (var problem in edits.Validate(input.FrameCount))
                 context.Error.WriteLine($"{KinectMocapCli.Name}: warning: {path}: {TrimCommand.Describe(edits, problem)}");
             return edits;
         }
 
-        /// <summary>Solves for bake: <paramref name="recording"/>'s frame list is empty afterwards.</summary>
-        internal static SolvedTake Solve(CliContext context, BodyRecording recording, AvatarDefinition avatar, BakeSettings settings, EditList? edits)
+        /// <summary>Solves for bake: the input's frames (its recording's list, or a packed take's bytes) are let
+        /// go afterwards.</summary>
+        internal static SolvedTake Solve(CliContext context, RecordingInput input, AvatarDefinition avatar, BakeSettings settings, EditList? edits)
         {
-            if (!(context.IsTerminal && recording.Frames.Count >= ProgressFrom))
-                return OfflineBaker.Solve(recording, avatar, settings, edits, consume: true);
+            SolvedTake SolveWith(Action<int, int>? progress) =>
+                input.Packed != null
+                    ? OfflineBaker.Solve(input.Packed, avatar, settings, edits, progress)
+                    : OfflineBaker.Solve(input.Recording, avatar, settings, edits, progress, consume: true);
+            if (!(context.IsTerminal && input.FrameCount >= ProgressFrom))
+                return SolveWith(null);
             SolvedTake? done = null;
             context.Console.Progress().Start(ctx =>
             {
-                var task = ctx.AddTask("baking", maxValue: recording.Frames.Count);
-                done = OfflineBaker.Solve(recording, avatar, settings, edits, (i, n) =>
+                var task = ctx.AddTask("baking", maxValue: input.FrameCount);
+                done = SolveWith((i, n) =>
                 {
                     task.MaxValue = n;
                     task.Value = i;
-                }, consume: true);
+                });
             });
             return done!;
         }
@@ -312,12 +316,12 @@ namespace KinectMocap.Cli
         /// <summary>What the bake report says about the recording as read, kept once its frames are released.</summary>
         internal readonly struct ReadSummary
         {
-            public ReadSummary(BodyRecording recording)
+            public ReadSummary(RecordingInput input)
             {
-                Frames = recording.Frames.Count;
-                Duration = recording.Duration;
-                SourceName = recording.SourceName;
-                NominalRate = recording.NominalRate;
+                Frames = input.FrameCount;
+                Duration = input.Duration;
+                SourceName = input.Recording.SourceName;
+                NominalRate = input.Recording.NominalRate;
             }
 
             public int Frames { get; }

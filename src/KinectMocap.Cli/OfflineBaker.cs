@@ -20,6 +20,16 @@ namespace KinectMocap.Cli
                 : ClipBaker.Solve(recording, avatar, settings, edits, report);
         }
 
+        /// <summary>As <see cref="Solve(BodyRecording, AvatarDefinition, BakeSettings, EditList?, Action{int, int}?, bool)"/>
+        /// with consume, for a take read packed: its frames decoded one at a time into the pick
+        /// (ClipBaker.SolveConsuming), its bytes released afterwards.</summary>
+        public static SolvedTake Solve(PackedTake take, AvatarDefinition avatar, BakeSettings settings,
+            EditList? edits = null, Action<int, int>? progress = null)
+        {
+            var report = progress == null ? null : new FrameProgress(progress, take.FrameCount);
+            return ClipBaker.SolveConsuming(take, avatar, settings, edits, report);
+        }
+
         /// <summary>One BVH frame per solved frame, at the solved rate (the nominal grid when resampled).</summary>
         public static BvhDocument ToBvh(SolvedTake solved)
         {
@@ -66,10 +76,10 @@ namespace KinectMocap.Cli
 
         /// <summary>For --body ID: a CliException (exit 1) listing the ids present when no frame holds a
         /// body with that tracking id, rather than a bake of the rest pose.</summary>
-        public static void RequireBody(BodyRecording recording, ulong trackingId, string path)
+        public static void RequireBody(RecordingInput input, ulong trackingId, string path)
         {
             var ids = new List<ulong>();
-            foreach (var frame in recording.Frames)
+            foreach (var frame in Frames(input))
                 for (int b = 0; b < frame.BodyCount; b++)
                 {
                     ulong id = frame.Bodies[b].TrackingId;
@@ -80,6 +90,23 @@ namespace KinectMocap.Cli
                 }
             string present = ids.Count == 0 ? "it holds no bodies" : "ids present: " + string.Join(", ", ids);
             throw new CliException($"{path}: --body {trackingId}: no body with that tracking id; {present} (see 'kinectmocap inspect {path}')");
+        }
+
+        /// <summary>The input's frames in order (a packed take's decoded one at a time into one frame).</summary>
+        private static IEnumerable<BodyFrame> Frames(RecordingInput input)
+        {
+            if (input.Packed == null)
+            {
+                foreach (var frame in input.Recording.Frames)
+                    yield return frame;
+                yield break;
+            }
+            var scratch = new BodyFrame(input.Packed.Header.JointSet, 1);
+            for (int i = 0; i < input.Packed.FrameCount; i++)
+            {
+                input.Packed.ReadFrame(i, scratch);
+                yield return scratch;
+            }
         }
 
         /// <summary>The CLI names of the presets, indexed by BodyFilterPreset value.</summary>

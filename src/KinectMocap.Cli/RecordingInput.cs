@@ -6,37 +6,59 @@ namespace KinectMocap.Cli
 {
     internal sealed class RecordingInput
     {
-        private RecordingInput(string path, RecordingFormat format, BodyRecording recording, Take? take)
+        private RecordingInput(string path, RecordingFormat format, BodyRecording recording, Take? take, PackedTake? packed = null)
         {
             Path = path;
             Format = format;
             Recording = recording;
             Take = take;
+            Packed = packed;
         }
 
         public string Path { get; }
 
         public RecordingFormat Format { get; }
 
+        /// <summary>The frames; for a take read packed, none (they are in <see cref="Packed"/>), only the joint
+        /// set, rate and name.</summary>
         public BodyRecording Recording { get; }
+
+        /// <summary>A take read with packTake: its frames kept as the file's bytes; null otherwise.</summary>
+        public PackedTake? Packed { get; }
+
+        /// <summary>The frames read, from whichever of <see cref="Recording"/> and <see cref="Packed"/> holds them.</summary>
+        public int FrameCount => Packed?.FrameCount ?? Recording.Frames.Count;
+
+        /// <summary>Seconds from the first frame to the last.</summary>
+        public double Duration => Packed == null ? Recording.Duration
+            : Packed.FrameCount < 2 ? 0 : (Packed.Timestamp(Packed.FrameCount - 1) - Packed.Timestamp(0)) / (double)BodyFrame.TicksPerSecond;
 
         /// <summary>The take as read (header and read report; its frames are in <see cref="Recording"/>,
         /// its own frame list is empty); null for CSV input.</summary>
         public Take? Take { get; }
 
-        public bool IsDamagedTake => Take?.Report != null && !Take.Report.IsClean;
+        private TakeReadReport? Report => Take?.Report ?? Packed?.Report;
 
-        public string FormatName => Describe(Format, Take?.Header);
+        public bool IsDamagedTake => Report != null && !Report.IsClean;
+
+        public string FormatName => Describe(Format, Take?.Header ?? Packed?.Header);
 
         /// <summary>Reads any recording format; a damaged take is read up to what is intact (see
-        /// <see cref="WarnIfDamaged"/>). Bad content throws MocapFormatException naming file and place.</summary>
-        public static RecordingInput Read(string path)
+        /// <see cref="WarnIfDamaged"/>). Bad content throws MocapFormatException naming file and place.
+        /// <paramref name="packTake"/>: a take's frames stay encoded in <see cref="Packed"/> (150 bytes a frame
+        /// rather than 1.4 KB as frame objects), for bake.</summary>
+        public static RecordingInput Read(string path, bool packTake = false)
         {
             if (Directory.Exists(path))
                 throw new CliException($"{path}: is a directory, not a recording file");
             if (!File.Exists(path))
                 throw new CliException($"{path}: no such file");
             var format = RecordingFile.Detect(path);
+            if (format == RecordingFormat.Take && packTake)
+            {
+                var packed = PackedTake.Read(path);
+                return new RecordingInput(path, format, new BodyRecording(packed.Header.JointSet, packed.Header.NominalRate, path), null, packed);
+            }
             if (format == RecordingFormat.Take)
             {
                 var take = TakeReader.ReadAll(path);
@@ -66,7 +88,7 @@ namespace KinectMocap.Cli
         {
             if (!IsDamagedTake)
                 return;
-            context.Error.WriteLine($"{KinectMocapCli.Name}: warning: {Path}: {Summary(Take!.Report!)}");
+            context.Error.WriteLine($"{KinectMocapCli.Name}: warning: {Path}: {Summary(Report!)}");
         }
 
         /// <summary>What is wrong with a take that is not clean, in one line.</summary>

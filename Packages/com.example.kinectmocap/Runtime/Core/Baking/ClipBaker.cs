@@ -39,7 +39,18 @@ namespace KinectMocap
         /// collected between those stages rather than left for the generational GC, which otherwise keeps the
         /// dead take through the smoothing. The poses and times are the same as Solve's.</summary>
         public static SolvedTake SolveConsuming(BodyRecording take, AvatarDefinition avatar, BakeSettings settings, EditList? edits = null, IProgress<double>? progress = null) =>
-            CompactSolve.Solve(take, avatar, settings, edits, progress);
+            CompactSolve.Solve(new RecordingFrames(take), () =>
+            {
+                take.Frames.Clear();
+                take.Frames.TrimExcess();
+            }, avatar, settings, edits, progress);
+
+        /// <summary>As <see cref="SolveConsuming(BodyRecording, AvatarDefinition, BakeSettings, EditList?, IProgress{double}?)"/>
+        /// for a take kept as its file's bytes: each frame is decoded as the pick reaches it, so the take is never
+        /// held as frame objects (1.4 KB a frame), and its bytes are released once its frames are picked. The poses
+        /// and times are those of Solve on <see cref="TakeReader.ReadAll(string)"/>'s frames.</summary>
+        public static SolvedTake SolveConsuming(PackedTake take, AvatarDefinition avatar, BakeSettings settings, EditList? edits = null, IProgress<double>? progress = null) =>
+            CompactSolve.Solve(take ?? throw new ArgumentNullException(nameof(take)), take.Release, avatar, settings, edits, progress);
 
         private static SolvedTake SolveHeld(BodyRecording take, AvatarDefinition avatar, BakeSettings settings, EditList? edits, IProgress<double>? progress)
         {

@@ -12,18 +12,18 @@ namespace KinectMocap
     /// take) and the smoother's scratch, then the picked frames and the pose store (about 1 KB).</summary>
     internal static class CompactSolve
     {
-        public static SolvedTake Solve(BodyRecording take, AvatarDefinition avatar, BakeSettings settings, EditList? edits, IProgress<double>? progress)
+        /// <param name="release">Lets go of the take's frames once they are picked.</param>
+        public static SolvedTake Solve(IFrameSequence take, Action release, AvatarDefinition avatar, BakeSettings settings, EditList? edits, IProgress<double>? progress)
         {
-            if (take.Frames.Count == 0)
+            if (take.Count == 0)
                 throw new MocapFormatException("the take holds no frames", take.SourceName);
             var picked = Pick(take, settings, edits, out int dropped, out int withoutBody);
-            int takeFrames = take.Frames.Count;
-            var takeTimes = edits != null ? ClipBaker.Timestamps(take) : null;
+            int takeFrames = take.Count;
+            var takeTimes = edits != null ? Timestamps(take) : null;
             var rate = take.NominalRate;
             string? name = take.SourceName;
             bool azure = take.JointSet == JointSets.AzureKinect;
-            take.Frames.Clear();
-            take.Frames.TrimExcess();
+            release();
             Collect();
 
             int n = picked.Count;
@@ -116,14 +116,13 @@ namespace KinectMocap
 
         /// <summary>ClipBaker's Select into flat arrays: trimmed, mapped to Kinect v2, resampled one frame at a
         /// time, the picked body turn-corrected.</summary>
-        private static PickedFrames Pick(BodyRecording take, BakeSettings settings, EditList? edits, out int dropped, out int withoutBody)
+        private static PickedFrames Pick(IFrameSequence take, BakeSettings settings, EditList? edits, out int dropped, out int withoutBody)
         {
-            var kept = ClipBaker.Trim(take, edits);
-            var input = ClipBaker.ToKinectV2(kept);
-            dropped = input.CountDroppedFrames();
+            var input = PickInput.Of(take, edits);
+            dropped = BodyRecording.CountDroppedFrames(input);
             bool resample = dropped > 0 && settings.ResampleDroppedFrames;
-            IEnumerable<BodyFrame> frames = resample ? RecordingResampler.Frames(input) : input.Frames;
-            int count = resample ? RecordingResampler.ResampledFrameCount(input) : input.Frames.Count;
+            IEnumerable<BodyFrame> frames = resample ? RecordingResampler.Frames(input) : InOrder(input);
+            int count = resample ? RecordingResampler.ResampledFrameCount(input) : input.Count;
 
             var picked = new PickedFrames(count, take.JointSet == JointSets.AzureKinect ? Body.MaxJoints : JointSets.KinectV2.Count);
             var selector = new BodySelector { Selection = settings.Selection, TrackingId = settings.TrackingId };
@@ -151,6 +150,22 @@ namespace KinectMocap
                 picked.Add(frame.Timestamp, frame.FloorPlane, mine);
             }
             return picked;
+        }
+
+        /// <summary>Every frame of <paramref name="frames"/>, one at a time.</summary>
+        private static IEnumerable<BodyFrame> InOrder(IFrameSequence frames)
+        {
+            var scratch = new BodyFrame(frames.JointSet, 1);
+            for (int i = 0; i < frames.Count; i++)
+                yield return frames.Get(i, scratch);
+        }
+
+        private static long[] Timestamps(IFrameSequence take)
+        {
+            var times = new long[take.Count];
+            for (int i = 0; i < times.Length; i++)
+                times[i] = take.Timestamp(i);
+            return times;
         }
     }
 }

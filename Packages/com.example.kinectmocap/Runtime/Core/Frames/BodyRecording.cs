@@ -43,13 +43,17 @@ namespace KinectMocap
         /// <summary>How many frames the sensor dropped, judged against <see cref="NominalRate"/>: a gap longer
         /// than 1.5 nominal intervals counts as round(gap / interval) - 1 missing frames. Jitter within
         /// half an interval is not a drop.</summary>
-        public int CountDroppedFrames()
+        public int CountDroppedFrames() => CountDroppedFrames(new RecordingFrames(this));
+
+        /// <summary><see cref="CountDroppedFrames()"/> of any frame sequence (its timestamps only).</summary>
+        internal static int CountDroppedFrames(IFrameSequence frames)
         {
-            double interval = (double)BodyFrame.TicksPerSecond * NominalRate.Denominator / NominalRate.Numerator;
+            var rate = frames.NominalRate;
+            double interval = (double)BodyFrame.TicksPerSecond * rate.Denominator / rate.Numerator;
             long missing = 0;
-            for (int i = 1; i < Frames.Count; i++)
+            for (int i = 1; i < frames.Count; i++)
             {
-                long gap = Frames[i].Timestamp - Frames[i - 1].Timestamp;
+                long gap = frames.Timestamp(i) - frames.Timestamp(i - 1);
                 if (gap > 1.5 * interval)
                     missing += (long)Math.Round(gap / interval) - 1;
             }

@@ -39,28 +39,35 @@ namespace KinectMocap
         {
             if (recording == null)
                 throw new ArgumentNullException(nameof(recording));
-            var frames = recording.Frames;
-            if (frames.Count == 0)
+            return ResampledFrameCount(new RecordingFrames(recording));
+        }
+
+        /// <summary><see cref="ResampledFrameCount(BodyRecording)"/> of any frame sequence (its timestamps only).</summary>
+        internal static int ResampledFrameCount(IFrameSequence frames)
+        {
+            int n = frames.Count;
+            if (n == 0)
                 return 0;
-            var rate = recording.NominalRate;
+            var rate = frames.NominalRate;
             if (!rate.IsWithinFileLimits)
-                throw new MocapFormatException($"nominal rate {rate} fps is outside the {FrameRate.MinFileFramesPerSecond}..{FrameRate.MaxFileFramesPerSecond} fps the resampler accepts", recording.SourceName, field: "rate");
-            for (int i = 1; i < frames.Count; i++)
+                throw new MocapFormatException($"nominal rate {rate} fps is outside the {FrameRate.MinFileFramesPerSecond}..{FrameRate.MaxFileFramesPerSecond} fps the resampler accepts", frames.SourceName, field: "rate");
+            for (int i = 1; i < n; i++)
             {
-                long a = frames[i - 1].Timestamp, b = frames[i].Timestamp;
+                long a = frames.Timestamp(i - 1), b = frames.Timestamp(i);
                 // Unsigned difference: exact for any two longs with b > a, no overflow.
                 if (b > a && unchecked((ulong)(b - a)) > (ulong)MaxBridgedGapTicks)
                     throw new MocapFormatException(
                         $"a gap of {(unchecked((ulong)(b - a)) / (double)BodyFrame.TicksPerSecond).ToString("0.###", CultureInfo.InvariantCulture)} s after frame {i - 1} is longer than the {MaxBridgedGapSeconds} s the resampler bridges (cut it out with 'kinectmocap trim')",
-                        recording.SourceName, frame: i, field: "Timestamp");
+                        frames.SourceName, frame: i, field: "Timestamp");
             }
-            // Every gap is at most 10 s, so the duration fits a long.
-            long last = rate.NearestFrame(recording.DurationTicks);
-            long allowed = (long)MaxGrowthFactor * frames.Count + (long)Math.Ceiling(MaxBridgedGapSeconds * rate.FramesPerSecond);
+            // Every gap is at most 10 s, so the duration fits a long (BodyRecording.DurationTicks).
+            long duration = n < 2 ? 0 : frames.Timestamp(n - 1) - frames.Timestamp(0);
+            long last = rate.NearestFrame(duration);
+            long allowed = (long)MaxGrowthFactor * n + (long)Math.Ceiling(MaxBridgedGapSeconds * rate.FramesPerSecond);
             if (last + 1 > allowed || last >= int.MaxValue)
                 throw new MocapFormatException(
-                    $"{frames.Count} recorded frames would become {last + 1} on the {rate} fps grid, more than {MaxGrowthFactor} times as many: most of the take is missing or its rate is wrong",
-                    recording.SourceName, field: "rate");
+                    $"{n} recorded frames would become {last + 1} on the {rate} fps grid, more than {MaxGrowthFactor} times as many: most of the take is missing or its rate is wrong",
+                    frames.SourceName, field: "rate");
             return (int)last + 1;
         }
 
@@ -85,36 +92,63 @@ namespace KinectMocap
         {
             if (recording == null)
                 throw new ArgumentNullException(nameof(recording));
-            var frames = recording.Frames;
-            for (int i = 0; i < frames.Count; i++)
-            {
-                if (frames[i].JointSet != recording.JointSet)
-                    throw new MocapFormatException($"joint set {frames[i].JointSet} differs from the recording's {recording.JointSet}", recording.SourceName, frame: i, field: "JointSet");
-                if (i > 0 && frames[i].Timestamp <= frames[i - 1].Timestamp)
-                    throw new MocapFormatException($"timestamp {frames[i].Timestamp} does not follow the previous frame's {frames[i - 1].Timestamp}", recording.SourceName, frame: i, field: "Timestamp");
-            }
-            int count = ResampledFrameCount(recording);
-            return count == 0 ? Array.Empty<BodyFrame>() : Grid(recording, count);
+            return Frames(new RecordingFrames(recording));
         }
 
-        private static IEnumerable<BodyFrame> Grid(BodyRecording recording, int count)
+        /// <summary><see cref="Frames(BodyRecording)"/> of any frame sequence: each recorded frame is read once or
+        /// twice (checked, then used), never held beyond the two around the grid time.</summary>
+        internal static IEnumerable<BodyFrame> Frames(IFrameSequence frames)
         {
-            var frames = recording.Frames;
-            var output = new BodyFrame(recording.JointSet, 1);
-            long first = frames[0].Timestamp;
+            var scratch = new BodyFrame(frames.JointSet, 1);
+            for (int i = 0; i < frames.Count; i++)
+            {
+                var frame = frames.Get(i, scratch);
+                if (frame.JointSet != frames.JointSet)
+                    throw new MocapFormatException($"joint set {frame.JointSet} differs from the recording's {frames.JointSet}", frames.SourceName, frame: i, field: "JointSet");
+                if (i > 0 && frames.Timestamp(i) <= frames.Timestamp(i - 1))
+                    throw new MocapFormatException($"timestamp {frames.Timestamp(i)} does not follow the previous frame's {frames.Timestamp(i - 1)}", frames.SourceName, frame: i, field: "Timestamp");
+            }
+            int count = ResampledFrameCount(frames);
+            return count == 0 ? Array.Empty<BodyFrame>() : Grid(frames, count);
+        }
+
+        private static IEnumerable<BodyFrame> Grid(IFrameSequence frames, int count)
+        {
+            var output = new BodyFrame(frames.JointSet, 1);
+            // The recorded frames around the grid time: a (frame aAt) and b (frame aAt + 1, once needed), each
+            // read into its own scratch; when the walk moves on by one, b becomes a.
+            var scratch = new[] { new BodyFrame(frames.JointSet, 1), new BodyFrame(frames.JointSet, 1) };
+            int aSlot = 0, aAt = -1, bAt = -1;
+            BodyFrame? a = null, b = null;
+            long first = frames.Timestamp(0);
             int before = 0;
             for (int k = 0; k < count; k++)
             {
-                long t = first + recording.NominalRate.TicksOfFrame(k);
-                while (before + 1 < frames.Count && frames[before + 1].Timestamp <= t)
+                long t = first + frames.NominalRate.TicksOfFrame(k);
+                while (before + 1 < frames.Count && frames.Timestamp(before + 1) <= t)
                     before++;
-                var a = frames[before];
-                if (a.Timestamp == t || before + 1 == frames.Count)
+                if (aAt != before)
+                {
+                    if (bAt == before)
+                    {
+                        a = b;
+                        aSlot = 1 - aSlot;
+                    }
+                    else
+                        a = frames.Get(before, scratch[aSlot]);
+                    aAt = before;
+                    bAt = -1;
+                }
+                if (a!.Timestamp == t || before + 1 == frames.Count)
                     output.CopyFrom(a);
                 else
                 {
-                    var b = frames[before + 1];
-                    double u = (double)(t - a.Timestamp) / (b.Timestamp - a.Timestamp);
+                    if (bAt != before + 1)
+                    {
+                        b = frames.Get(before + 1, scratch[1 - aSlot]);
+                        bAt = before + 1;
+                    }
+                    double u = (double)(t - a.Timestamp) / (b!.Timestamp - a.Timestamp);
                     FrameInterpolator.Interpolate(a, b, (float)u, output);
                 }
                 output.Timestamp = t;

@@ -95,7 +95,7 @@ namespace KinectMocap.Tests
         }
 
         /// <summary>The first field where the two poses differ (bitwise), or null.</summary>
-        private static string? Differs(HumanoidPose e, HumanoidPose a)
+        internal static string? Differs(HumanoidPose e, HumanoidPose a)
         {
             if (e.HipsPosition != a.HipsPosition || e.IsValid != a.IsValid)
                 return $"hips {a.HipsPosition} valid {a.IsValid}, expected {e.HipsPosition} {e.IsValid}";
