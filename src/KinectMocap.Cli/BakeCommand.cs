@@ -188,18 +188,9 @@ namespace KinectMocap.Cli
             var edits = useEdits ? LoadEdits(context, input) : null;
 
             var read = new ReadSummary(input);
-            SolvedTake? solved = Solve(context, input, avatar, settings, edits);
-            var done = new SolveSummary(solved);
-            ReleaseGarbage();
-            BakedClip? clip = null;
-            BvhDocument? bvh = null;
-            if (format == BakeFormat.Bvh)
-                bvh = OfflineBaker.ToBvh(solved);
-            else
-                clip = ClipBaker.ReduceConsuming(solved, settings);
-            // The poses and solved frames (about 2.3 KB a frame) are not needed by the writers: let them go
-            // before the glTF writer builds its buffers.
-            solved = null;
+            var (done, clip, bvh) = SolveForWriter(context, input, avatar, settings, edits, format);
+            // The poses (about 1 KB a frame) are not needed by the writers: let them go before the glTF writer
+            // builds its buffers.
             ReleaseGarbage();
             switch (format)
             {
@@ -224,6 +215,20 @@ namespace KinectMocap.Cli
             };
             context.WriteLine($"wrote {what} to {Path.GetFullPath(outputPath)}");
             return 0;
+        }
+
+        /// <summary>Solves and makes what the writer takes: the BVH document, or the reduced clip. The solved take
+        /// is this method's alone, so it is garbage once it returns (in a Debug build too, which keeps a method's
+        /// locals to its end).</summary>
+        private static (SolveSummary Done, BakedClip? Clip, BvhDocument? Bvh) SolveForWriter(CliContext context, RecordingInput input,
+            AvatarDefinition avatar, BakeSettings settings, EditList? edits, BakeFormat format)
+        {
+            var solved = Solve(context, input, avatar, settings, edits);
+            var done = new SolveSummary(solved);
+            ReleaseGarbage();
+            if (format == BakeFormat.Bvh)
+                return (done, null, OfflineBaker.ToBvh(solved));
+            return (done, ClipBaker.ReduceConsuming(solved, settings), null);
         }
 
         /// <summary>A full compacting collection between the bake's stages, so the next stage reuses the

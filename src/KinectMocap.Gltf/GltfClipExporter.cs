@@ -24,8 +24,16 @@ namespace KinectMocap.Gltf
             if (path == null)
                 throw new ArgumentNullException(nameof(path));
             options ??= new GltfExportOptions();
-            var avatar = clip.Avatar;
             var model = ModelRoot.CreateModel();
+            AddClip(model, clip, options);
+            Save(model, path);
+        }
+
+        /// <summary>The rig and the clip's channels (a method of its own: the last channel's keys are garbage
+        /// before <see cref="Save"/> merges the buffers, in a Debug build too).</summary>
+        private static void AddClip(ModelRoot model, BakedClip clip, GltfExportOptions options)
+        {
+            var avatar = clip.Avatar;
             var rig = new GltfRig(model, avatar, options.StickFigure);
             Animation? animation = null;
             Animation Use() => animation ??= model.CreateAnimation(options.AnimationName ?? avatar.Name);
@@ -60,7 +68,6 @@ namespace KinectMocap.Gltf
                         Use().CreateTranslationChannel(node, CubicPositions(pos));
                 }
             }
-            Save(model, path);
         }
 
         /// <summary>Writes a solved take's poses, unreduced, one LINEAR key per solved frame at its own

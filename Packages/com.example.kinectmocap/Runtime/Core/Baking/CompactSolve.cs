@@ -65,7 +65,9 @@ namespace KinectMocap
             var solver = new RetargetSolver(avatar, settings.Retarget);
             var offsets = edits != null ? new OffsetTracks(edits, solver.SolvedBones, n) : null;
             var none = new Body();
-            var poses = new PoseStore(solver.SolvedBones, n);
+            bool smoothRotations = settings.SmoothRotations && settings.Filter != BodyFilterPreset.None;
+            // The rotation smoothing recomputes every world rotation and position: the solver's are not stored.
+            var poses = new PoseStore(solver.SolvedBones, n, world: !(smoothRotations && RotationSmoothing.RecomputesWorld(n, settings.Filter)));
             var times = new float[n];
             long t0 = picked.Timestamp(0);
             var pose = new HumanoidPose();
@@ -83,18 +85,17 @@ namespace KinectMocap
                 if (progress != null && (i & 63) == 0)
                     progress.Report((double)i / n);
             }
-            if (settings.SmoothRotations && settings.Filter != BodyFilterPreset.None)
-                RotationSmoothing.Apply(poses, times, settings.Filter, solver);
-            var frame = new BodyFrame(JointSets.KinectV2, 1);
-            FootGrounding.Apply(poses, times, i =>
+            // Only the grounding reads the picked frames from here on, and only their feet.
+            var grounding = new GroundingFrames(picked);
+            picked = null!;
+            Collect();
+            // The smoothing's scratch is collected before the world rotations and positions are stored.
+            if (smoothRotations && RotationSmoothing.SmoothLocals(poses, times, settings.Filter))
             {
-                frame.Clear();
-                frame.Timestamp = picked.Timestamp(i);
-                frame.FloorPlane = picked.FloorPlane(i);
-                if (picked.HasBody(i))
-                    picked.Load(i, frame.AddBody());
-                return frame;
-            }, solver, settings, takeTimes, edits);
+                Collect();
+                RotationSmoothing.UpdateWorld(poses, solver);
+            }
+            FootGrounding.Apply(poses, times, grounding.Frame, solver, settings, takeTimes, edits);
             progress?.Report(1.0);
             // The solved input keeps the rate and name; its frames were never made.
             var input = new BodyRecording(JointSets.KinectV2, rate, name);

@@ -15,14 +15,20 @@ namespace KinectMocap
         private readonly HumanBone[] _bones;
         private readonly int[] _slot = new int[HumanBones.Count];
         private readonly Quaternion[] _local;
-        // Null once ReleaseAllButReduced has run (the reducer reads only the local rotations and the hips).
+        // Null until AllocateWorld when the store was made without them (a solve whose rotation smoothing
+        // recomputes them), and again once ReleaseAllButReduced has run.
         private Quaternion[]? _world;
         private Vector3[]? _positions;
+        // Null once ReleaseAllButReduced has run (the reducer reads only the local rotations and the hips).
         private float[]? _confidence;
         private readonly Vector3[] _hips;
         private readonly bool[] _valid;
 
-        public PoseStore(IReadOnlyList<HumanBone> bones, int frames)
+        /// <param name="world">Whether the world rotations and positions are stored from the start. Without,
+        /// <see cref="Set"/> and <see cref="Get"/> skip them until <see cref="AllocateWorld"/>: for a solve
+        /// whose rotation smoothing recomputes them on every frame before anything reads them (0.6 KB a frame
+        /// not held during the solve).</param>
+        public PoseStore(IReadOnlyList<HumanBone> bones, int frames, bool world = true)
         {
             if (frames < 0)
                 throw new ArgumentOutOfRangeException(nameof(frames));
@@ -37,18 +43,18 @@ namespace KinectMocap
             long size = (long)frames * _bones.Length;
             if (size > int.MaxValue)
                 throw new ArgumentOutOfRangeException(nameof(frames), $"{frames} frames of {_bones.Length} bones do not fit one array");
+            Count = frames;
             _local = new Quaternion[size];
-            _world = new Quaternion[size];
-            _positions = new Vector3[size];
             _confidence = new float[size];
             _hips = new Vector3[frames];
             _valid = new bool[frames];
-            Count = frames;
+            if (world)
+                AllocateWorld();
         }
 
         public int Count { get; }
 
-        /// <summary>Bytes a frame takes here, for the memory figures.</summary>
+        /// <summary>Bytes a frame takes here with every part stored, for the memory figures.</summary>
         public int BytesPerFrame => _bones.Length * (16 + 16 + 12 + 4) + 12 + 1;
 
         /// <summary>The bone's local rotation on frame <paramref name="frame"/>; identity (a fresh pose's)
@@ -61,37 +67,50 @@ namespace KinectMocap
 
         public Vector3 HipsPosition(int frame) => _hips[frame];
 
+        /// <summary>Stores frame <paramref name="frame"/> of <paramref name="pose"/> (its world rotations and
+        /// positions only once they are stored, see the constructor).</summary>
         public void Set(int frame, HumanoidPose pose)
         {
-            var (world, positions, confidence) = Full();
+            var confidence = Confidences();
             int at = frame * _bones.Length;
             for (int s = 0; s < _bones.Length; s++)
             {
                 int b = (int)_bones[s];
                 _local[at + s] = pose.LocalRotations[b];
-                world[at + s] = pose.WorldRotations[b];
-                positions[at + s] = pose.WorldPositions[b];
                 confidence[at + s] = pose.Confidence[b];
             }
+            if (_world != null && _positions != null)
+                for (int s = 0; s < _bones.Length; s++)
+                {
+                    int b = (int)_bones[s];
+                    _world[at + s] = pose.WorldRotations[b];
+                    _positions[at + s] = pose.WorldPositions[b];
+                }
             _hips[frame] = pose.HipsPosition;
             _valid[frame] = pose.IsValid;
         }
 
         /// <summary>Writes frame <paramref name="frame"/> into <paramref name="into"/>: the solved bones, hips
         /// and valid flag. Other bones are not touched (a pose reused from frame to frame keeps them at their
-        /// initial values as long as only stored poses are written into it).</summary>
+        /// initial values as long as only stored poses are written into it); nor are the world rotations and
+        /// positions while they are not stored.</summary>
         public void Get(int frame, HumanoidPose into)
         {
-            var (world, positions, confidence) = Full();
+            var confidence = Confidences();
             int at = frame * _bones.Length;
             for (int s = 0; s < _bones.Length; s++)
             {
                 int b = (int)_bones[s];
                 into.LocalRotations[b] = _local[at + s];
-                into.WorldRotations[b] = world[at + s];
-                into.WorldPositions[b] = positions[at + s];
                 into.Confidence[b] = confidence[at + s];
             }
+            if (_world != null && _positions != null)
+                for (int s = 0; s < _bones.Length; s++)
+                {
+                    int b = (int)_bones[s];
+                    into.WorldRotations[b] = _world[at + s];
+                    into.WorldPositions[b] = _positions[at + s];
+                }
             into.HipsPosition = _hips[frame];
             into.IsValid = _valid[frame];
         }
@@ -114,7 +133,18 @@ namespace KinectMocap
 
         public void SetLocal(int frame, int slot, Quaternion local) => _local[frame * _bones.Length + slot] = local;
 
-        public float Confidence(int frame, int slot) => Full().Confidence[frame * _bones.Length + slot];
+        public float Confidence(int frame, int slot) => Confidences()[frame * _bones.Length + slot];
+
+        /// <summary>Starts storing the world rotations and positions (zero until <see cref="Set"/>); nothing when
+        /// they are stored already.</summary>
+        public void AllocateWorld()
+        {
+            Confidences();
+            if (_world != null)
+                return;
+            _world = new Quaternion[_local.Length];
+            _positions = new Vector3[_local.Length];
+        }
 
         /// <summary>Lets go of the world rotations, world positions and confidences (about 700 bytes a frame
         /// of the mannequin's 1 KB), keeping what <see cref="ClipBaker.Reduce"/> reads: the local rotations
@@ -127,12 +157,8 @@ namespace KinectMocap
             _confidence = null;
         }
 
-        private (Quaternion[] World, Vector3[] Positions, float[] Confidence) Full()
-        {
-            if (_world == null || _positions == null || _confidence == null)
-                throw new InvalidOperationException("the poses' world rotations and positions were released for the reducer");
-            return (_world, _positions, _confidence);
-        }
+        private float[] Confidences() =>
+            _confidence ?? throw new InvalidOperationException("the poses' world rotations and positions were released for the reducer");
 
         public int BoneCount => _bones.Length;
 

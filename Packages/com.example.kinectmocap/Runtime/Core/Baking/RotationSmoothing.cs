@@ -20,10 +20,44 @@ namespace KinectMocap
         /// tracking (confidence 0: held or at rest) are left as they are and bridged over.</summary>
         public static void Apply(PoseStore poses, float[] times, BodyFilterPreset preset, RetargetSolver solver)
         {
-            int n = poses.Count;
+            if (SmoothLocals(poses, times, preset))
+                UpdateWorld(poses, solver);
+        }
+
+        /// <summary>Whether <see cref="Apply"/> on <paramref name="frames"/> frames with <paramref name="preset"/>
+        /// recomputes every pose's world rotations and positions (so the solver's own need not be stored).</summary>
+        public static bool RecomputesWorld(int frames, BodyFilterPreset preset) =>
+            frames >= 3 && OfflineSmootherSettings.FromPreset(preset) != null;
+
+        /// <summary><see cref="Apply"/>'s first step: the local rotations smoothed. False (nothing done, and
+        /// <see cref="UpdateWorld"/> not to follow) where <see cref="RecomputesWorld"/> is false.</summary>
+        public static bool SmoothLocals(PoseStore poses, float[] times, BodyFilterPreset preset)
+        {
             var settings = OfflineSmootherSettings.FromPreset(preset);
-            if (n < 3 || settings == null)
-                return;
+            if (!RecomputesWorld(poses.Count, preset) || settings == null)
+                return false;
+            SmoothLocals(poses, times, settings);
+            return true;
+        }
+
+        /// <summary><see cref="Apply"/>'s second step: every solved bone's world rotation and position made from
+        /// the smoothed locals and the hips (UpdateWorld writes them all), so a store that did not keep the
+        /// solver's own starts keeping them here.</summary>
+        public static void UpdateWorld(PoseStore poses, RetargetSolver solver)
+        {
+            poses.AllocateWorld();
+            var pose = new HumanoidPose();
+            for (int i = 0; i < poses.Count; i++)
+            {
+                poses.Get(i, pose);
+                solver.UpdateWorld(pose);
+                poses.Set(i, pose);
+            }
+        }
+
+        private static void SmoothLocals(PoseStore poses, float[] times, OfflineSmootherSettings settings)
+        {
+            int n = poses.Count;
             var seconds = new double[n];
             for (int i = 0; i < n; i++)
                 seconds[i] = times[i];
@@ -55,13 +89,6 @@ namespace KinectMocap
                 for (int i = 0; i < n; i++)
                     if (series.Use[i] || poses.Confidence(i, b) > 0f)
                         poses.SetLocal(i, b, Quaternion.Normalize(mean * Exp(series.Z[i])));
-            }
-            var pose = new HumanoidPose();
-            for (int i = 0; i < n; i++)
-            {
-                poses.Get(i, pose);
-                solver.UpdateWorld(pose);
-                poses.Set(i, pose);
             }
         }
 
