@@ -269,7 +269,8 @@ namespace KinectMocap
         public static BakedClip ReduceConsuming(SolvedTake solved, BakeSettings settings)
         {
             solved.ReleaseAllButReduced();
-            GC.Collect();
+            // Decommitted as well as freed, or the reducer's arrays come on top of them.
+            CompactSolve.Collect();
             return Reduce(solved, settings);
         }
 

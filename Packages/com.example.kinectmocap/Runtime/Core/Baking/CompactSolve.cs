@@ -103,12 +103,13 @@ namespace KinectMocap
         }
 
         /// <summary>A full collection that also gives the freed memory back to the system where the runtime can
-        /// (GCCollectionMode.Aggressive, value 4, .NET 7 on; a plain collection elsewhere). The take's frames are
+        /// (GCCollectionMode.Aggressive, value 3, .NET 7 on; a plain collection elsewhere). The take's frames are
         /// small objects and the stages' arrays large ones: memory freed by the one is not reused by the other,
         /// so without this the process keeps the take's share resident through smoothing and solving.</summary>
         internal static void Collect()
         {
-            var aggressive = (GCCollectionMode)4;
+            // Aggressive is 3 (Default 0, Forced 1, Optimized 2); netstandard2.1 does not name it.
+            var aggressive = (GCCollectionMode)3;
             if (Enum.IsDefined(typeof(GCCollectionMode), aggressive))
                 GC.Collect(2, aggressive, true, true);
             else
