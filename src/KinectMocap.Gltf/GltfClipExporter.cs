@@ -25,19 +25,22 @@ namespace KinectMocap.Gltf
                 throw new ArgumentNullException(nameof(path));
             options ??= new GltfExportOptions();
             var model = ModelRoot.CreateModel();
-            AddClip(model, clip, options);
-            Save(model, path);
+            var merge = AddClip(model, clip, options);
+            Save(model, path, merge);
         }
 
         /// <summary>The rig and the clip's channels (a method of its own: the last channel's keys are garbage
-        /// before <see cref="Save"/> merges the buffers, in a Debug build too).</summary>
-        private static void AddClip(ModelRoot model, BakedClip clip, GltfExportOptions options)
+        /// before <see cref="Save"/> merges the buffers, in a Debug build too). Linear channels go into the merged
+        /// buffer as they are made (the merge returned, for Save to finish).</summary>
+        private static GlbBufferMerge? AddClip(ModelRoot model, BakedClip clip, GltfExportOptions options)
         {
             var avatar = clip.Avatar;
             var rig = new GltfRig(model, avatar, options.StickFigure);
             Animation? animation = null;
             Animation Use() => animation ??= model.CreateAnimation(options.AnimationName ?? avatar.Name);
-            var times = options.Interpolation == GltfInterpolation.Linear ? FrameTimes(clip) : Array.Empty<float>();
+            bool linear = options.Interpolation == GltfInterpolation.Linear;
+            var times = linear ? FrameTimes(clip) : Array.Empty<float>();
+            var merge = linear ? GlbBufferMerge.Begin(model, LinearViewBytes(clip, times.Length)) : null;
 
             for (int b = 0; b < HumanBones.Count; b++)
             {
@@ -47,7 +50,7 @@ namespace KinectMocap.Gltf
                 var node = rig.Nodes[avatar.GetJoint(bone)];
                 var rot = Group(clip, bone, CurveProperty.RotationX, 4);
                 var pos = Group(clip, bone, CurveProperty.PositionX, 3);
-                if (options.Interpolation == GltfInterpolation.Linear)
+                if (linear)
                 {
                     if (rot != null)
                         Use().CreateRotationChannel(node, SampledRotations(clip, bone, times), true);
@@ -58,6 +61,7 @@ namespace KinectMocap.Gltf
                             keys[t] = CaptureSpace.ToRightHandedYUp(clip.SamplePosition(bone, t));
                         Use().CreateTranslationChannel(node, keys, true);
                     }
+                    merge?.Absorb(model);
                     CollectAfterChannel(times.Length);
                 }
                 else
@@ -68,6 +72,25 @@ namespace KinectMocap.Gltf
                         Use().CreateTranslationChannel(node, CubicPositions(pos));
                 }
             }
+            return merge;
+        }
+
+        /// <summary>The bytes of the buffer views the Linear channels make, in the order they are made: per
+        /// animated bone, rotation times and quaternions, then translation times and vectors (4 bytes a float).</summary>
+        private static List<int> LinearViewBytes(BakedClip clip, int keys)
+        {
+            var bytes = new List<int>();
+            for (int b = 0; b < HumanBones.Count; b++)
+            {
+                var bone = (HumanBone)b;
+                if (!clip.Avatar.IsMapped(bone))
+                    continue;
+                if (Group(clip, bone, CurveProperty.RotationX, 4) != null)
+                    bytes.AddRange(new[] { 4 * keys, 16 * keys });
+                if (Group(clip, bone, CurveProperty.PositionX, 3) != null)
+                    bytes.AddRange(new[] { 4 * keys, 12 * keys });
+            }
+            return bytes;
         }
 
         /// <summary>Writes a solved take's poses, unreduced, one LINEAR key per solved frame at its own
@@ -128,12 +151,16 @@ namespace KinectMocap.Gltf
 
         /// <summary>Writes the model as SaveGLB does, in less memory on a long take: the channels'
         /// buffers merged here, in place (with more than one buffer SaveGLB works on a deep clone and merges
-        /// that) and each copied once (<see cref="GlbBufferMerge"/>), and the file written straight to disk
+        /// that) and each copied once (<see cref="GlbBufferMerge"/>; with <paramref name="merge"/>, already
+        /// copied as the channels were made), and the file written straight to disk
         /// rather than through a copy of it in memory. The bytes are SaveGLB's (CliBakeMemoryTests,
         /// GlbBufferMergeTests).</summary>
-        private static void Save(ModelRoot model, string path)
+        private static void Save(ModelRoot model, string path, GlbBufferMerge? merge = null)
         {
-            GlbBufferMerge.Merge(model);
+            if (merge != null)
+                merge.Finish(model);
+            else
+                GlbBufferMerge.Merge(model);
             // The channels' own buffers are garbage now, as large as the merged one: collected before the
             // write allocates, they are not resident beside it (measured: 10-minute take 101 -> 83 MB peak).
             GC.Collect();
