@@ -8,8 +8,10 @@ namespace KinectMocap
 {
     /// <summary>The same steps, in the same order and with the same arithmetic, as ClipBaker's Solve (which
     /// stays the straightforward reference the tests compare against): pick, filter, extras, solve, rotation
-    /// smoothing, grounding. Held per frame at the peak: the picked frames (about 360 bytes for a Kinect v2
-    /// take) and the smoother's scratch, then the picked frames and the pose store (about 1 KB).</summary>
+    /// smoothing, grounding. Held per frame, stage by stage: the take as given (a PackedTake's bytes, about
+    /// 150 bytes) and the picked frames (430 bytes for Kinect v2); the picked frames and the smoother's scratch
+    /// (0.8 KB); the picked frames and the poses without world transforms (0.45 KB) where rotation smoothing
+    /// recomputes them; then the grounding's 90 bytes and the whole pose store (1.07 KB).</summary>
     internal static class CompactSolve
     {
         /// <param name="release">Lets go of the take's frames once they are picked.</param>
