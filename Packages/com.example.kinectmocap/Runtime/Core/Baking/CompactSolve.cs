@@ -8,22 +8,24 @@ namespace KinectMocap
 {
     /// <summary>The same steps, in the same order and with the same arithmetic, as ClipBaker's Solve (which
     /// stays the straightforward reference the tests compare against): pick, filter, extras, solve, rotation
-    /// smoothing, grounding. Held per frame at the peak: the picked frames (about 360 bytes for a Kinect v2
-    /// take) and the smoother's scratch, then the picked frames and the pose store (about 1 KB).</summary>
+    /// smoothing, grounding. Held per frame, stage by stage: the take as given (a PackedTake's bytes, about
+    /// 150 bytes) and the picked frames (430 bytes for Kinect v2); the picked frames and the smoother's scratch
+    /// (0.8 KB); the picked frames and the poses without world transforms (0.45 KB) where rotation smoothing
+    /// recomputes them; then the grounding's 90 bytes and the whole pose store (1.07 KB).</summary>
     internal static class CompactSolve
     {
-        public static SolvedTake Solve(BodyRecording take, AvatarDefinition avatar, BakeSettings settings, EditList? edits, IProgress<double>? progress)
+        /// <param name="release">Lets go of the take's frames once they are picked.</param>
+        public static SolvedTake Solve(IFrameSequence take, Action release, AvatarDefinition avatar, BakeSettings settings, EditList? edits, IProgress<double>? progress)
         {
-            if (take.Frames.Count == 0)
+            if (take.Count == 0)
                 throw new MocapFormatException("the take holds no frames", take.SourceName);
             var picked = Pick(take, settings, edits, out int dropped, out int withoutBody);
-            int takeFrames = take.Frames.Count;
-            var takeTimes = edits != null ? ClipBaker.Timestamps(take) : null;
+            int takeFrames = take.Count;
+            var takeTimes = edits != null ? Timestamps(take) : null;
             var rate = take.NominalRate;
             string? name = take.SourceName;
             bool azure = take.JointSet == JointSets.AzureKinect;
-            take.Frames.Clear();
-            take.Frames.TrimExcess();
+            release();
             Collect();
 
             int n = picked.Count;
@@ -65,7 +67,9 @@ namespace KinectMocap
             var solver = new RetargetSolver(avatar, settings.Retarget);
             var offsets = edits != null ? new OffsetTracks(edits, solver.SolvedBones, n) : null;
             var none = new Body();
-            var poses = new PoseStore(solver.SolvedBones, n);
+            bool smoothRotations = settings.SmoothRotations && settings.Filter != BodyFilterPreset.None;
+            // The rotation smoothing recomputes every world rotation and position: the solver's are not stored.
+            var poses = new PoseStore(solver.SolvedBones, n, world: !(smoothRotations && RotationSmoothing.RecomputesWorld(n, settings.Filter)));
             var times = new float[n];
             long t0 = picked.Timestamp(0);
             var pose = new HumanoidPose();
@@ -83,18 +87,17 @@ namespace KinectMocap
                 if (progress != null && (i & 63) == 0)
                     progress.Report((double)i / n);
             }
-            if (settings.SmoothRotations && settings.Filter != BodyFilterPreset.None)
-                RotationSmoothing.Apply(poses, times, settings.Filter, solver);
-            var frame = new BodyFrame(JointSets.KinectV2, 1);
-            FootGrounding.Apply(poses, times, i =>
+            // Only the grounding reads the picked frames from here on, and only their feet.
+            var grounding = new GroundingFrames(picked);
+            picked = null!;
+            Collect();
+            // The smoothing's scratch is collected before the world rotations and positions are stored.
+            if (smoothRotations && RotationSmoothing.SmoothLocals(poses, times, settings.Filter))
             {
-                frame.Clear();
-                frame.Timestamp = picked.Timestamp(i);
-                frame.FloorPlane = picked.FloorPlane(i);
-                if (picked.HasBody(i))
-                    picked.Load(i, frame.AddBody());
-                return frame;
-            }, solver, settings, takeTimes, edits);
+                Collect();
+                RotationSmoothing.UpdateWorld(poses, solver);
+            }
+            FootGrounding.Apply(poses, times, grounding.Frame, solver, settings, takeTimes, edits);
             progress?.Report(1.0);
             // The solved input keeps the rate and name; its frames were never made.
             var input = new BodyRecording(JointSets.KinectV2, rate, name);
@@ -102,12 +105,13 @@ namespace KinectMocap
         }
 
         /// <summary>A full collection that also gives the freed memory back to the system where the runtime can
-        /// (GCCollectionMode.Aggressive, value 4, .NET 7 on; a plain collection elsewhere). The take's frames are
+        /// (GCCollectionMode.Aggressive, value 3, .NET 7 on; a plain collection elsewhere). The take's frames are
         /// small objects and the stages' arrays large ones: memory freed by the one is not reused by the other,
         /// so without this the process keeps the take's share resident through smoothing and solving.</summary>
         internal static void Collect()
         {
-            var aggressive = (GCCollectionMode)4;
+            // Aggressive is 3 (Default 0, Forced 1, Optimized 2); netstandard2.1 does not name it.
+            var aggressive = (GCCollectionMode)3;
             if (Enum.IsDefined(typeof(GCCollectionMode), aggressive))
                 GC.Collect(2, aggressive, true, true);
             else
@@ -116,14 +120,13 @@ namespace KinectMocap
 
         /// <summary>ClipBaker's Select into flat arrays: trimmed, mapped to Kinect v2, resampled one frame at a
         /// time, the picked body turn-corrected.</summary>
-        private static PickedFrames Pick(BodyRecording take, BakeSettings settings, EditList? edits, out int dropped, out int withoutBody)
+        private static PickedFrames Pick(IFrameSequence take, BakeSettings settings, EditList? edits, out int dropped, out int withoutBody)
         {
-            var kept = ClipBaker.Trim(take, edits);
-            var input = ClipBaker.ToKinectV2(kept);
-            dropped = input.CountDroppedFrames();
+            var input = PickInput.Of(take, edits);
+            dropped = BodyRecording.CountDroppedFrames(input);
             bool resample = dropped > 0 && settings.ResampleDroppedFrames;
-            IEnumerable<BodyFrame> frames = resample ? RecordingResampler.Frames(input) : input.Frames;
-            int count = resample ? RecordingResampler.ResampledFrameCount(input) : input.Frames.Count;
+            IEnumerable<BodyFrame> frames = resample ? RecordingResampler.Frames(input) : InOrder(input);
+            int count = resample ? RecordingResampler.ResampledFrameCount(input) : input.Count;
 
             var picked = new PickedFrames(count, take.JointSet == JointSets.AzureKinect ? Body.MaxJoints : JointSets.KinectV2.Count);
             var selector = new BodySelector { Selection = settings.Selection, TrackingId = settings.TrackingId };
@@ -151,6 +154,22 @@ namespace KinectMocap
                 picked.Add(frame.Timestamp, frame.FloorPlane, mine);
             }
             return picked;
+        }
+
+        /// <summary>Every frame of <paramref name="frames"/>, one at a time.</summary>
+        private static IEnumerable<BodyFrame> InOrder(IFrameSequence frames)
+        {
+            var scratch = new BodyFrame(frames.JointSet, 1);
+            for (int i = 0; i < frames.Count; i++)
+                yield return frames.Get(i, scratch);
+        }
+
+        private static long[] Timestamps(IFrameSequence take)
+        {
+            var times = new long[take.Count];
+            for (int i = 0; i < times.Length; i++)
+                times[i] = take.Timestamp(i);
+            return times;
         }
     }
 }
