@@ -39,6 +39,9 @@ namespace KinectMocap
         private readonly float[] _beta = new float[Body.MaxJoints];
         private readonly float[] _step = new float[Body.MaxJoints];
         private readonly float[] _alpha = new float[Body.MaxJoints];
+        // The pelvis and chest fit after the per-joint filter (Kinect v2 only; null for other joint sets).
+        private readonly TorsoRigidFit? _torso;
+        private bool _rigidTorso;
         private ulong _trackingId;
         private bool _hasBody;
 
@@ -48,6 +51,8 @@ namespace KinectMocap
         public BodyFilter(JointSet jointSet, BodyFilterSettings settings)
         {
             _jointSet = jointSet ?? throw new ArgumentNullException(nameof(jointSet));
+            if (jointSet == JointSets.KinectV2)
+                _torso = new TorsoRigidFit();
             Configure(settings);
         }
 
@@ -85,6 +90,9 @@ namespace KinectMocap
             _holtInferred = settings.Holt.ForInferred();
             _alphaBetaTracked = settings.AlphaBeta;
             _alphaBetaInferred = settings.AlphaBeta.Scaled(scale);
+            if (settings.RigidTorso != _rigidTorso)
+                _torso?.Reset();
+            _rigidTorso = settings.RigidTorso;
         }
 
         public void Reset()
@@ -95,17 +103,26 @@ namespace KinectMocap
             Array.Clear(_alphaBeta, 0, _alphaBeta.Length);
             Array.Clear(_positionGap, 0, _positionGap.Length);
             Array.Clear(_orientationGap, 0, _orientationGap.Length);
+            _torso?.Reset();
             _hasBody = false;
             _trackingId = 0;
         }
 
         /// <summary>Filters <paramref name="body"/> in place; <paramref name="dt"/> is the time in
         /// seconds since the previous call (from frame timestamps, not a clock). A dt that is not
-        /// positive and finite holds every joint at its last filtered value.</summary>
+        /// positive and finite holds every joint at its last filtered value. With
+        /// <see cref="BodyFilterSettings.RigidTorso"/> the pelvis and chest are then fitted rigidly.</summary>
         public void Step(Body body, float dt)
         {
             if (body == null)
                 throw new ArgumentNullException(nameof(body));
+            StepPositions(body, dt);
+            if (_rigidTorso && _torso != null)
+                _torso.Step(body, dt);
+        }
+
+        private void StepPositions(Body body, float dt)
+        {
             if (!_hasBody || body.TrackingId != _trackingId)
             {
                 Reset();

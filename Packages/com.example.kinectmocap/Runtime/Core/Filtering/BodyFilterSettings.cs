@@ -43,6 +43,11 @@ namespace KinectMocap
             set => _alphaBeta = value.IsValid ? value : throw new ArgumentOutOfRangeException(nameof(AlphaBeta), value, "alpha-beta parameters are invalid (a default value? build them with the constructor)");
         }
 
+        /// <summary>After the per-joint filter, put the pelvis and chest joints where a rigid shape fitted to
+        /// them says (Kinect v2 joint sets only; <see cref="TorsoRigidFit"/>): each hip's and shoulder's noise is
+        /// averaged with its neighbours'. On in the live presets that run the alpha-beta filter; off otherwise.</summary>
+        public bool RigidTorso { get; set; }
+
         /// <summary>Parameters for the positions of one joint group.</summary>
         public OneEuroParameters this[JointGroup group]
         {
@@ -139,6 +144,9 @@ namespace KinectMocap
         /// <item>Smooth: 0.3 Hz, β 6, no lead: about a third of a frame of lag for 0.3–0.6° less error.</item>
         /// <item>Responsive: β 24: no measurable lag, about the Kinect SDK filter's error.</item>
         /// <item>Inferred joints (the simulator gives them three times the noise) use 0.15 of the cutoffs.</item>
+        /// <item>All three fit the pelvis and chest rigidly after the filter (<see cref="RigidTorso"/>): 0.2–0.3° less
+        /// limb error on the CMU walk, 0.1° on the procedural clips with the Kinect v2 model, for up to 0.05
+        /// frame more lag.</item>
         /// </list></summary>
         public static BodyFilterSettings LivePreset(BodyFilterPreset preset)
         {
@@ -159,6 +167,7 @@ namespace KinectMocap
             }
             s.Method = BodyFilterMethod.AlphaBeta;
             s.InferredCutoffScale = 0.15f;
+            s.RigidTorso = true;
             return s;
         }
 
@@ -170,6 +179,7 @@ namespace KinectMocap
             Method = other.Method;
             _holt = other._holt;
             _alphaBeta = other._alphaBeta;
+            RigidTorso = other.RigidTorso;
         }
 
         // Torso, head, arms and legs share (bodyCutoff, bodyBeta) but the head and torso a bit lower;

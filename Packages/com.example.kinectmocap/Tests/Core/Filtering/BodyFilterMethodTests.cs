@@ -51,6 +51,8 @@ namespace KinectMocap.Tests
         {
             var settings = BodyFilterSettings.LivePreset(BodyFilterPreset.Default);
             Assert.That(settings.Method, Is.EqualTo(BodyFilterMethod.AlphaBeta));
+            // The per-joint filter alone; the torso fit after it has tests of its own (TorsoRigidFitTests).
+            settings.RigidTorso = false;
             var filter = new BodyFilter(Set, settings);
             var reference = new AlphaBetaJointFilter[Set.Count];
             var elapsed = new float[Set.Count];
