@@ -19,6 +19,8 @@ namespace KinectMocap.Tests
         [TestCase("Squat", 1)]
         [TestCase("Squat", 3)]
         [TestCase("ArmCircles", 2)]
+        [TestCase("Kick", 1)]
+        [TestCase("Kick", 2)]
         [TestCase("cmu-131_01", 1)]
         [TestCase("cmu-131_01", 2)]
         public void Default_IsNoWorseThanNoFilter_AndBetterThanKinectSdk(string clip, int seed)
@@ -36,12 +38,14 @@ namespace KinectMocap.Tests
         public void Default_OnTheWalk_BeatsKinectSdk(int seed)
         {
             // The legs' heel strikes accelerate hard enough that any causal smoothing costs more than the
-            // sensor's small noise: here the default stays a little behind no filter (measured, not asserted).
+            // sensor's small noise: here the default stays a little behind no filter, by 0.06° and 0.01° since
+            // the rigid torso fit (0.1–0.2° before it).
             var ours = Measure("WalkInPlace", seed, BodyFilterPreset.Default);
             var none = Measure("WalkInPlace", seed, BodyFilterPreset.None);
             var sdk = Measure("WalkInPlace", seed, BodyFilterPreset.KinectSdk);
             TestContext.Out.WriteLine($"WalkInPlace seed {seed}: default {ours}; none {none}; kinect-sdk {sdk}");
             Assert.That(ours.MeanDegrees, Is.LessThan(sdk.MeanDegrees));
+            Assert.That(ours.MeanDegrees, Is.LessThan(none.MeanDegrees + 0.1));
         }
     }
 }

@@ -33,12 +33,13 @@ namespace KinectMocap.Tests
         }
 
         /// <summary>The retargeting.md table's live rows: `evaluate 131_01.bvh --distance 3 --live --filter all`,
-        /// with `--noise-cm 1.5` (0 here means the Kinect v2 model).</summary>
-        [TestCase(1.5f, 1)]
-        [TestCase(1.5f, 2)]
-        [TestCase(0f, 1)]
-        [TestCase(0f, 2)]
-        public void OnTheCmuWalk_TheDefaultBeatsKinectSdkOnErrorAndOnLag_AndNoFilter(float noiseCentimetres, int seed)
+        /// with `--noise-cm 1.5` (0 here means the Kinect v2 model). <paramref name="maxDegrees"/> ratchets what the
+        /// default reached with the rigid torso fit (5.84°, 6.05°, 3.68°, 3.49°; before it 6.13°, 6.24°, 4.01°, 3.54°).</summary>
+        [TestCase(1.5f, 1, 5.95)]
+        [TestCase(1.5f, 2, 6.15)]
+        [TestCase(0f, 1, 3.8)]
+        [TestCase(0f, 2, 3.55)]
+        public void OnTheCmuWalk_TheDefaultBeatsKinectSdkOnErrorAndOnLag_AndNoFilter(float noiseCentimetres, int seed, double maxDegrees)
         {
             var r = Evaluate(Cmu(), noiseCentimetres > 0f ? noiseCentimetres : (float?)null, 3f, seed, null,
                 BodyFilterPreset.Default, BodyFilterPreset.KinectSdk, BodyFilterPreset.None);
@@ -48,6 +49,8 @@ namespace KinectMocap.Tests
             Assert.That(ours.LimbMeanDegrees, Is.LessThan(sdk.LimbMeanDegrees));
             Assert.That(Math.Abs(ours.LagFrames), Is.LessThan(Math.Abs(sdk.LagFrames)));
             Assert.That(ours.LimbMeanDegrees, Is.LessThan(none.LimbMeanDegrees));
+            Assert.That(ours.LimbMeanDegrees, Is.LessThanOrEqualTo(maxDegrees));
+            Assert.That(Math.Abs(ours.LagFrames), Is.LessThanOrEqualTo(1.0));
         }
 
         [Test]
@@ -69,6 +72,8 @@ namespace KinectMocap.Tests
                 }
             TestContext.Out.WriteLine($"mean over {takes} takes: default {ours / takes:F2}°, kinect-sdk {sdk / takes:F2}°");
             Assert.That(ours / takes, Is.LessThan(sdk / takes - 0.2));
+            // 3.28° with the rigid torso fit, 3.45° before it.
+            Assert.That(ours / takes, Is.LessThanOrEqualTo(3.35));
         }
 
         /// <summary>The default's cutoffs scaled from 0.25× (smoother) to 2× (quicker) on the CMU walk with
@@ -98,6 +103,9 @@ namespace KinectMocap.Tests
             Assert.That(points[0].LagFrames, Is.GreaterThan(atDefault!.LagFrames + 0.2), "smoothing more lags more");
             Assert.That(points[0].MeanDegrees, Is.GreaterThan(best.MeanDegrees), "past the best, more smoothing adds error");
             Assert.That(atDefault.MeanDegrees, Is.LessThan(best.MeanDegrees + 0.5));
+            // 4.60° with the rigid torso fit (4.80° before it), at 0.19 frame of lag.
+            Assert.That(atDefault.MeanDegrees, Is.LessThanOrEqualTo(4.7));
+            Assert.That(atDefault.LagFrames, Is.LessThan(0.25));
         }
     }
 }
