@@ -15,7 +15,8 @@ namespace KinectMocap
     /// each Tracked joint's position in the fitted frame with a low-pass of time constant
     /// <see cref="ShapeTimeConstant"/>, so a shrug or a slouch is taken up within a second. SpineMid sits in
     /// both groups (the chest sees the pelvis fit's SpineMid). A group with fewer than three weighted joints,
-    /// or whose shape has no unique rotation, is left as it is. One instance per person; not thread-safe;
+    /// or whose shape has no unique rotation or whose fit is not finite, is left as it is (the latter restart
+    /// their shape at the next frame with every joint). One instance per person; not thread-safe;
     /// allocates only in the constructor. Measured in Documentation~/retargeting.md, "Live: what was tried".</summary>
     internal sealed class TorsoRigidFit
     {
@@ -52,12 +53,12 @@ namespace KinectMocap
         public void Reset() => Array.Clear(_hasShape, 0, _hasShape.Length);
 
         /// <summary>Fits both groups of a Kinect v2 <paramref name="body"/> in place; <paramref name="dt"/> is the
-        /// seconds since the previous frame (positive and finite, else nothing is done).</summary>
+        /// seconds since the previous frame. A dt that is not positive and finite (BodyFilter then holds its
+        /// joints) fits with the shapes as they are and does not update them, so held joints stay where the
+        /// last frame put them.</summary>
         public void Step(Body body, float dt)
         {
-            if (!(dt > 0f) || float.IsInfinity(dt))
-                return;
-            float follow = 1f - MathF.Exp(-dt / ShapeTimeConstant);
+            float follow = dt > 0f && !float.IsInfinity(dt) ? 1f - MathF.Exp(-dt / ShapeTimeConstant) : 0f;
             for (int g = 0; g < s_groups.Length; g++)
                 Fit(body, g, follow);
         }
@@ -92,8 +93,17 @@ namespace KinectMocap
             if (weighted < 3)
                 return;
             var fit = RigidAlignment.Solve(new ReadOnlySpan<Vector3>(shape, 0, n), new ReadOnlySpan<Vector3>(_target, 0, n), new ReadOnlySpan<float>(_weight, 0, n));
-            if (!fit.IsRotationUnique)
+            bool finite = fit.IsRotationUnique;
+            for (int i = 0; i < n && finite; i++)
+                finite = Rotations.IsFinite(fit.Apply(shape[i]));
+            if (!finite)
+            {
+                // A degenerate shape (coincident or collinear joints) or coordinates too large for the fit: the
+                // joints stay as they are, and a complete frame starts the shape again.
+                if (weighted == n)
+                    Array.Copy(_target, shape, n);
                 return;
+            }
             var inverse = Quaternion.Conjugate(fit.Rotation);
             for (int i = 0; i < n; i++)
             {

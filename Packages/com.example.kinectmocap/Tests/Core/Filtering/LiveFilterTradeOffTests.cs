@@ -34,7 +34,7 @@ namespace KinectMocap.Tests
 
         /// <summary>The retargeting.md table's live rows: `evaluate 131_01.bvh --distance 3 --live --filter all`,
         /// with `--noise-cm 1.5` (0 here means the Kinect v2 model). <paramref name="maxDegrees"/> ratchets what the
-        /// default reached with the rigid torso fit (5.84°, 6.05°, 3.68°, 3.49°; before it 6.13°, 6.24°, 4.01°, 3.54°).</summary>
+        /// default reached with the rigid torso fit (5.84°, 6.05°, 3.67°, 3.48°; before it 6.13°, 6.24°, 4.01°, 3.54°).</summary>
         [TestCase(1.5f, 1, 5.95)]
         [TestCase(1.5f, 2, 6.15)]
         [TestCase(0f, 1, 3.8)]

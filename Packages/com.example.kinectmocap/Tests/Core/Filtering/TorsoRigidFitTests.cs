@@ -114,20 +114,65 @@ namespace KinectMocap.Tests
         }
 
         [Test]
-        public void ADtThatIsNotPositive_ChangesNothing()
+        public void ADtThatIsNotPositive_FitsWithTheShapeAsItIs_AndDoesNotUpdateIt()
         {
             var pose = TestPoses.KinectV2TPose();
             var fit = new TorsoRigidFit();
             var body = TestPoses.TrackedBody(pose);
-            fit.Step(body, Dt);
+            for (int i = 0; i < 10; i++)
+            {
+                body.CopyFrom(TestPoses.TrackedBody(Moved(pose, i)));
+                fit.Step(body, Dt);
+            }
+            // The left hip 5 cm off the shape: the fit spreads it over the pelvis, and only a valid dt lets
+            // the shape learn it.
             var shifted = Moved(pose, 10);
             shifted[(int)KinectV2Joint.HipLeft] += new Vector3(0.05f, 0f, 0f);
-            foreach (float dt in new[] { 0f, -Dt, float.NaN, float.PositiveInfinity })
+            Vector3 first = default;
+            foreach (float dt in new[] { 0f, -Dt, float.NaN, float.PositiveInfinity, 0f })
             {
                 body.CopyFrom(TestPoses.TrackedBody(shifted));
                 fit.Step(body, dt);
-                Assert.That(body.Positions[(int)KinectV2Joint.HipLeft], Is.EqualTo(shifted[(int)KinectV2Joint.HipLeft]), $"dt {dt}");
+                var hip = body.Positions[(int)KinectV2Joint.HipLeft];
+                if (first == default)
+                    first = hip;
+                Assert.That(hip, Is.EqualTo(first), $"dt {dt}: the same fit every time");
+                Assert.That(Vector3.Distance(hip, shifted[(int)KinectV2Joint.HipLeft]), Is.GreaterThan(0.02f), $"dt {dt}: most of the offset is fitted away");
             }
+            for (int i = 0; i < 60; i++)
+            {
+                body.CopyFrom(TestPoses.TrackedBody(shifted));
+                fit.Step(body, Dt);
+            }
+            Assert.That(Vector3.Distance(body.Positions[(int)KinectV2Joint.HipLeft], shifted[(int)KinectV2Joint.HipLeft]), Is.LessThan(0.002f),
+                "after 2 s the shape has taken the offset up");
+        }
+
+        [Test]
+        public void CoincidentOrHugeJoints_AreLeftAsTheyAre_AndTheShapeRestarts()
+        {
+            var fit = new TorsoRigidFit();
+            var everywhere = new Vector3[25];
+            var body = TestPoses.TrackedBody(everywhere);
+            fit.Step(body, Dt);
+            fit.Step(body, Dt);
+            for (int j = 0; j < everywhere.Length; j++)
+                Assert.That(body.Positions[j], Is.EqualTo(Vector3.Zero), $"all joints at one point: no rotation to fit ({(KinectV2Joint)j})");
+            var pose = TestPoses.KinectV2TPose();
+            for (int i = 0; i < 5; i++)
+            {
+                body.CopyFrom(TestPoses.TrackedBody(Moved(pose, i)));
+                fit.Step(body, Dt);
+            }
+            for (int j = 0; j < pose.Length; j++)
+                Assert.That(Vector3.Distance(body.Positions[j], Moved(pose, 4)[j]), Is.LessThan(1e-4f), $"restarted shape, {(KinectV2Joint)j}");
+            var huge = new Vector3[25];
+            for (int j = 0; j < pose.Length; j++)
+                huge[j] = pose[j] * 3e37f;
+            body.CopyFrom(TestPoses.TrackedBody(huge));
+            fit.Step(body, Dt);
+            for (int j = 0; j < pose.Length; j++)
+                Assert.That(Rotations.IsFinite(body.Positions[j]), Is.True, $"{(KinectV2Joint)j} stays finite");
         }
 
         [Test]
