@@ -67,7 +67,13 @@ namespace KinectMocap
         /// <summary>Smooths Z in place with σ = scale · max(minSigma, measured σ); glitches must also lie
         /// <paramref name="minJump"/> from the prediction (the series' unit). Returns false (Z untouched)
         /// with fewer than two measurements.</summary>
-        public bool Smooth(OfflineSmootherSettings s, double minSigma, double scale, double minJump)
+        public bool Smooth(OfflineSmootherSettings s, double minSigma, double scale, double minJump) =>
+            Smooth(s, minSigma, scale, minJump, s.MinCutoff);
+
+        /// <summary>As <see cref="Smooth(OfflineSmootherSettings, double, double, double)"/>, with the final
+        /// pass's lower cutoff bound <paramref name="minCutoff"/> (Hz) in place of the settings' MinCutoff
+        /// (for a series whose true part hardly moves, such as a joint's offset from its rigid body).</summary>
+        public bool Smooth(OfflineSmootherSettings s, double minSigma, double scale, double minJump, double minCutoff)
         {
             int n = _count;
             int measured = 0;
@@ -99,7 +105,7 @@ namespace KinectMocap
             Fill(baseR * Math.Pow(2 * Math.PI * s.PilotCutoff, 6));
             Array.Copy(Z, _pilot, n);
             _kalman.Smooth(n, T, _pilot, _r, Use, _q, _acceleration);
-            LocalProcessNoise(baseR, s);
+            LocalProcessNoise(baseR, s, minCutoff);
             _kalman.Smooth(n, T, Z, _r, Use, _q);
             return true;
         }
@@ -188,13 +194,13 @@ namespace KinectMocap
         }
 
         /// <summary>q per frame = JerkGain · (mean square jerk over ±JerkWindow frames, less the noise's) · dt,
-        /// kept between the cutoffs' q = r ω⁶ (the white-jerk smoother is the low-pass 1 / (1 + (ω/ω_c)⁶)).</summary>
-        private void LocalProcessNoise(double baseR, OfflineSmootherSettings s)
+        /// kept between the cutoffs' (minCutoff, MaxCutoff) q = r ω⁶ (the white-jerk smoother is the low-pass 1 / (1 + (ω/ω_c)⁶)).</summary>
+        private void LocalProcessNoise(double baseR, OfflineSmootherSettings s, double minCutoff)
         {
             int n = _count;
             SquaredJerk();
             double noise = _noiseJerk * baseR;
-            double qMin = baseR * Math.Pow(2 * Math.PI * s.MinCutoff, 6);
+            double qMin = baseR * Math.Pow(2 * Math.PI * minCutoff, 6);
             double qMax = baseR * Math.Pow(2 * Math.PI * s.MaxCutoff, 6);
             int half = s.JerkWindow;
             double sum = 0;

@@ -23,6 +23,9 @@ namespace KinectMocap
     /// <item>Final: the RTS smoother with process noise per frame from that jerk, bounded by
     /// the cutoffs: fast motion raises q so the smoother keeps it, stillness lowers it.</item>
     /// </list>
+    /// Then, with <see cref="OfflineSmootherSettings.RigidGroups"/>, the joints of the pelvis and of the shoulder
+    /// girdle are smoothed again as a group (<see cref="RigidGroupSmoother"/>): the group's rigid motion,
+    /// fitted to the raw joints, and each joint's offset from it as separate series.
     /// The end segments (hands, hand tips, thumbs, feet, head) then go through the same steps again as
     /// offsets from their parent, hung from the smoothed parent. Then, optionally, each segment is held
     /// at its median length over the stretch. Positions only;
@@ -40,6 +43,17 @@ namespace KinectMocap
         {
             KinectV2Joint.Head, KinectV2Joint.HandLeft, KinectV2Joint.HandRight, KinectV2Joint.HandTipLeft, KinectV2Joint.HandTipRight,
             KinectV2Joint.ThumbLeft, KinectV2Joint.ThumbRight, KinectV2Joint.FootLeft, KinectV2Joint.FootRight,
+        };
+
+        /// <summary>Joint groups that move nearly as one body, smoothed as a rigid motion plus each joint's
+        /// offset from it (<see cref="RigidGroupSmoother"/>), with <see cref="OfflineSmootherSettings.RigidGroups"/>:
+        /// the pelvis, and the shoulder girdle with the neck. (A hand, wrist to fingertips, was tried and left out:
+        /// a cluster 5–8 cm across under 1.5–3 cm of noise fits rotations far off, and the body and offset series
+        /// then jump against each other: 15 cm wrist errors on CMU 131_01 at the turn.)</summary>
+        private static readonly KinectV2Joint[][] s_rigidGroups =
+        {
+            new[] { KinectV2Joint.SpineBase, KinectV2Joint.SpineMid, KinectV2Joint.HipLeft, KinectV2Joint.HipRight },
+            new[] { KinectV2Joint.SpineShoulder, KinectV2Joint.Neck, KinectV2Joint.ShoulderLeft, KinectV2Joint.ShoulderRight },
         };
 
         /// <summary>Smooths the bodies of <paramref name="frames"/> in place.</summary>
@@ -193,6 +207,9 @@ namespace KinectMocap
                 for (int i = 0; i < n; i++)
                     pos[track.At(i, j)] = series.Z[i];
             }
+            if (s.RigidGroups)
+                foreach (var group in s_rigidGroups)
+                    w.Rigid.Apply(track, group, w.Raw, w.Factor, w.Good, series, s);
             // End segments, a few centimetres long, turn most for the same joint noise; their offset from the
             // parent changes more slowly than either joint moves, so it is smoothed on its own and hung from
             // the smoothed parent (measured: hands 8.1° -> 7.4° mean, feet 3.5° -> 2.9° at 1.5 cm noise;
@@ -248,6 +265,7 @@ namespace KinectMocap
         {
             public readonly AdaptiveSeriesSmoother Series = new AdaptiveSeriesSmoother();
             public readonly OfflineNoiseGrowth Growth = new OfflineNoiseGrowth();
+            public readonly RigidGroupSmoother Rigid = new RigidGroupSmoother();
             public readonly float[] Lengths = new float[JointCount];
             public double[] Distances = Array.Empty<double>();
             public Vector3[] Raw = Array.Empty<Vector3>();

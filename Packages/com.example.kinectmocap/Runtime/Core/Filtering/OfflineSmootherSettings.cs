@@ -70,6 +70,18 @@ namespace KinectMocap
         /// <summary>A body missing for longer than this (seconds) starts a new, separately smoothed track.</summary>
         public float MaxGap = 1f;
 
+        /// <summary>Smooth the pelvis and the shoulder girdle each as a rigid body plus each joint's offset from
+        /// it (<see cref="RigidGroupSmoother"/>), so the joints of a group share their noise. Off in every preset:
+        /// at 1.5 cm white noise it takes 4–15% of the error off those joints (RigidGroupSmootherTests), but the limbs' error moves by
+        /// under 0.06° (CMU 131_01 `evaluate --distance 3`: 3.19° → 3.18°, seed 2 3.36° → 3.34°; the procedural hop
+        /// 1.97° → 1.91°, walk 1.71° → 1.72° with jitter 1.54× → 1.59×), because the limbs' middle joints, not the
+        /// torso, carry the error (see Documentation~/retargeting.md).</summary>
+        public bool RigidGroups;
+
+        /// <summary>Lower cutoff bound (Hz) for a joint's offset from its rigid group, which changes only with the
+        /// group's shape (0.4 measured best against 0.2 and 1 with the groups on).</summary>
+        public float RigidResidualCutoff = 0.4f;
+
         /// <summary>Re-place each child joint along its smoothed direction at the segment's median length over the track.</summary>
         public bool HoldBoneLengths = true;
 
@@ -106,6 +118,7 @@ namespace KinectMocap
             Check(MinJump >= 0f, nameof(MinJump), "must be >= 0 m");
             Check(MaxBridge >= 0 && MaxBridge <= 1000, nameof(MaxBridge), "must be in [0, 1000] frames");
             Check(MaxGap > 0f, nameof(MaxGap), "must be > 0 s");
+            Check(RigidResidualCutoff > 0f && RigidResidualCutoff <= 1000f, nameof(RigidResidualCutoff), "must be in (0, 1000] Hz");
         }
 
         private static void Check(bool ok, string field, string problem)
