@@ -63,9 +63,10 @@ namespace KinectMocap.Tests
 
         // The walk comes from 4.3 m to 1.7 m, so σ runs from about 3 cm to 0.5 cm. Jitter, knee swing and lag
         // meet the targets; the error misses ≤ 3.0° / ≤ 8° (3.19° / 8.7° on seed 1, 3.36° / 9.1° on seed 2): the bounds here
-        // hold what is reached, so a change that loses it fails.
-        [TestCase(1, 3.25, 8.8)]
-        [TestCase(2, 3.4, 9.3)]
+        // hold what is reached, so a change that loses it fails. (Rigid torso groups, OfflineSmootherSettings.RigidGroups,
+        // reach 3.18° / 8.6° and 3.34° / 9.1°: too little to be on; see retargeting.md.)
+        [TestCase(1, 3.22, 8.8)]
+        [TestCase(2, 3.38, 9.2)]
         public void WhiteNoise_CmuAtThreeMetres_KeepsTheMotionAndHalvesTheError(int seed, double mean, double p95)
         {
             var (none, filtered) = Both("cmu131_01", seed, null, 1.5f);
@@ -74,6 +75,25 @@ namespace KinectMocap.Tests
             Assert.That(filtered.LimbMeanDegrees, Is.LessThanOrEqualTo(mean));
             Assert.That(filtered.LimbP95Degrees, Is.LessThanOrEqualTo(p95));
             Assert.That(filtered.LimbMeanDegrees, Is.LessThan(0.5 * none.LimbMeanDegrees));
+        }
+
+        // The jitter target (≤ 1.5× the truth's) is the filter's, and the filter meets it on the hop, kick and walk
+        // at 1.5 cm (measured 0.99-1.26×); the bake's per-frame grounding, which follows the lowest ankle or foot
+        // joint, then adds 12-60% (grounded: 1.11-1.60×), so it is measured here with the grounding off.
+        [TestCase("Hop", 1)]
+        [TestCase("Hop", 2)]
+        [TestCase("Kick", 1)]
+        [TestCase("Kick", 2)]
+        [TestCase("WalkInPlace", 1)]
+        public void WhiteNoise_JitterBeforeGrounding_IsWithinTarget(string name, int seed)
+        {
+            var motion = Motion(name, out float distance);
+            var evaluator = new ClipEvaluator(motion, new EvaluationSettings { Sensor = White(1.5f, distance), Distance = distance, Seed = seed });
+            var bake = new BakeSettings { Filter = BodyFilterPreset.Default };
+            bake.Retarget.Grounding = false;
+            var ungrounded = evaluator.Evaluate(Mannequin.Create(), bake, false);
+            TestContext.WriteLine($"{name} seed {seed}: jitter {ungrounded.JitterRatio:F2}x the truth's before grounding");
+            Assert.That(ungrounded.JitterRatio, Is.LessThanOrEqualTo(1.35));
         }
 
         [TestCase("WalkInPlace")]
