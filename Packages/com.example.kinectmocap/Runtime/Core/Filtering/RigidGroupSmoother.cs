@@ -13,7 +13,7 @@ namespace KinectMocap
     /// carries the rest of the noise and only the group's slow change of shape (breathing, shrugs), so its
     /// smoother measures a small jerk and cuts low. With no change of shape this is a rigid-body smoother;
     /// with a change of shape the residual's smoother follows it. Positions in metres. Scratch: 12 bytes a
-    /// frame and joint of the group, reused; not thread-safe.</summary>
+    /// frame and joint of the group plus 13 a frame, reused; not thread-safe.</summary>
     internal sealed class RigidGroupSmoother
     {
         private const int JointCount = 25;
@@ -105,8 +105,8 @@ namespace KinectMocap
             }
         }
 
-        /// <summary>The group's mean shape about its centroid, from the per-joint smoothed track: the first
-        /// frame where every joint was kept, then refined. False when no frame has them all.</summary>
+        /// <summary>The group's mean shape about its centroid, from the per-joint smoothed track over the frames
+        /// where every joint was kept: the first such frame, then refined. False when no frame has them all.</summary>
         private bool Template(OfflineTrack track, KinectV2Joint[] group, bool[] good)
         {
             int n = track.Count;
@@ -114,13 +114,8 @@ namespace KinectMocap
             var pos = track.Positions;
             int first = -1;
             for (int i = 0; i < n && first < 0; i++)
-            {
-                bool all = true;
-                for (int k = 0; k < g && all; k++)
-                    all = good[i * JointCount + (int)group[k]] && Rotations.IsFinite(pos[track.At(i, (int)group[k])]);
-                if (all)
+                if (AllKept(track, group, good, i))
                     first = i;
-            }
             if (first < 0)
                 return false;
             for (int k = 0; k < g; k++)
@@ -133,10 +128,10 @@ namespace KinectMocap
                 int frames = 0;
                 for (int i = 0; i < n; i++)
                 {
+                    if (!AllKept(track, group, good, i))
+                        continue;
                     for (int k = 0; k < g; k++)
                         _target[k] = pos[track.At(i, (int)group[k])];
-                    if (!AllFinite(_target, g))
-                        continue;
                     var fit = RigidAlignment.Solve(new ReadOnlySpan<Vector3>(_template, 0, g), new ReadOnlySpan<Vector3>(_target, 0, g));
                     var back = Quaternion.Conjugate(fit.Rotation);
                     for (int k = 0; k < g; k++)
@@ -160,10 +155,11 @@ namespace KinectMocap
                 points[k] -= c;
         }
 
-        private static bool AllFinite(Vector3[] points, int count)
+        /// <summary>Whether every joint of the group was kept in frame <paramref name="i"/> and has a finite estimate.</summary>
+        private static bool AllKept(OfflineTrack track, KinectV2Joint[] group, bool[] good, int i)
         {
-            for (int k = 0; k < count; k++)
-                if (!Rotations.IsFinite(points[k]))
+            foreach (var joint in group)
+                if (!good[i * JointCount + (int)joint] || !Rotations.IsFinite(track.Positions[track.At(i, (int)joint)]))
                     return false;
             return true;
         }
