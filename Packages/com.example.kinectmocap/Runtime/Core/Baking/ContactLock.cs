@@ -1,7 +1,7 @@
-// Contact lock: while a foot is planted its ankle is held at one spot on the floor plane, first by
-// moving the whole body horizontally (which bends no limb), then by bending the leg with a two-bone
-// solve for what is left (two planted feet that drift apart), blending in and out at the
-// contacts' ends.
+// Contact lock: while a foot is planted its ankle is held on the floor plane, at one spot as long as
+// it stays within a slack of it, first by moving the whole body horizontally (which bends no limb),
+// then by bending the leg with a two-bone solve for what is left (two planted feet that drift apart),
+// blending in and out at the contacts' ends.
 using System;
 using System.Numerics;
 
@@ -21,8 +21,14 @@ namespace KinectMocap
         /// <summary>Holds each foot (index 0 left, 1 right) on the frames where its
         /// <paramref name="contacts"/> entry is set; frames where neither is set are not touched.</summary>
         /// <remarks>Each contact's spot is the mean horizontal ankle position over the contact, weighted
-        /// like the lock, so the body moves as little as it can; a foot's correction (its spot less its
-        /// ankle, times the lock's weight) is at most <see cref="MaxCorrection"/>. The lock's weight
+        /// like the lock, so the body moves as little as it can. The ankle is held there while it stays
+        /// within <paramref name="slack"/> metres of it; where the solved ankle goes farther (a foot
+        /// pivoting through a turn, the sensor's slow drift over a long stance, the ankle rolling forward
+        /// as the heel lifts) the held point is dragged along behind it at that distance, once forwards
+        /// and once backwards through the contact, and the two are averaged, so the correction never
+        /// exceeds the slack and a still foot (noise smaller than the slack) is held on one spot exactly as
+        /// before. A foot's correction (its held point less its ankle, times the lock's weight) is at most
+        /// <see cref="MaxCorrection"/>. The lock's weight
         /// rises over the first <paramref name="blendFrames"/> frames of a contact and falls over its
         /// last ones (smoothstep), so the foot eases on and off the spot rather than jumping.
         /// The whole pose is moved horizontally by the planted feet's corrections, averaged by weight
@@ -31,8 +37,10 @@ namespace KinectMocap
         /// so it costs no limb direction: in real walking the ankle rolls forward as the heel lifts,
         /// and bending the leg to hold it still cost thigh and shin direction. Only horizontal
         /// positions change: every foot is exactly as high above the floor as it was.</remarks>
-        public static void Apply(HumanoidPose[] poses, bool[][] contacts, RetargetSolver solver, int blendFrames)
+        public static void Apply(HumanoidPose[] poses, bool[][] contacts, RetargetSolver solver, int blendFrames, float slack = float.PositiveInfinity)
         {
+            if (!(slack > 0f))
+                throw new ArgumentOutOfRangeException(nameof(slack), slack, "the foot lock slack (BakeSettings.FootLockSlackMetres) must be > 0 m");
             int n = poses.Length;
             int b = Math.Max(0, blendFrames);
             var weight = new float[2][];
@@ -42,7 +50,7 @@ namespace KinectMocap
                 weight[side] = new float[n];
                 wanted[side] = new Vector2[n];
                 if (Solves(solver, side))
-                    Corrections(poses, contacts[side], Bones(side).Foot, b, weight[side], wanted[side]);
+                    Corrections(poses, contacts[side], Bones(side).Foot, b, slack, weight[side], wanted[side]);
             }
             for (int i = 0; i < n; i++)
             {
@@ -101,8 +109,8 @@ namespace KinectMocap
             : (HumanBone.RightUpperLeg, HumanBone.RightLowerLeg, HumanBone.RightFoot, HumanBone.RightToes);
 
         /// <summary>Per frame of each contact of one foot, the lock's weight and the horizontal move (x, z)
-        /// of the ankle it asks for (weight times spot less ankle, at most MaxCorrection).</summary>
-        private static void Corrections(HumanoidPose[] poses, bool[] contact, HumanBone foot, int b, float[] weight, Vector2[] wanted)
+        /// of the ankle it asks for (weight times held point less ankle, at most MaxCorrection).</summary>
+        private static void Corrections(HumanoidPose[] poses, bool[] contact, HumanBone foot, int b, float slack, float[] weight, Vector2[] wanted)
         {
             for (int s = 0; s < contact.Length;)
             {
@@ -123,10 +131,11 @@ namespace KinectMocap
                     total += w;
                 }
                 spot /= total;
+                var held = HeldPoints(poses, foot, s, e, spot, slack);
                 for (int i = s; i <= e; i++)
                 {
                     float w = Weight(i, s, e, b);
-                    var c = spot - Horizontal(poses[i].WorldPositions[(int)foot]);
+                    var c = held[i - s] - Horizontal(poses[i].WorldPositions[(int)foot]);
                     float length = c.Length();
                     if (length > MaxCorrection)
                         w *= MaxCorrection / length;
@@ -135,6 +144,33 @@ namespace KinectMocap
                 }
                 s = e + 1;
             }
+        }
+
+        /// <summary>Per frame of the contact [s, e], where its ankle is held (x, z): the spot, dragged along
+        /// behind the ankle wherever the ankle is farther than <paramref name="slack"/> from it, forwards
+        /// through the contact and backwards, averaged (so neither end is favoured).</summary>
+        private static Vector2[] HeldPoints(HumanoidPose[] poses, HumanBone foot, int s, int e, Vector2 spot, float slack)
+        {
+            int n = e - s + 1;
+            var forward = new Vector2[n];
+            var backward = new Vector2[n];
+            var held = spot;
+            for (int i = 0; i < n; i++)
+                forward[i] = held = WithinSlack(Horizontal(poses[s + i].WorldPositions[(int)foot]), held, slack);
+            held = spot;
+            for (int i = n - 1; i >= 0; i--)
+                backward[i] = held = WithinSlack(Horizontal(poses[s + i].WorldPositions[(int)foot]), held, slack);
+            for (int i = 0; i < n; i++)
+                forward[i] = (forward[i] + backward[i]) * 0.5f;
+            return forward;
+        }
+
+        /// <summary><paramref name="held"/>, or where it is pulled to, <paramref name="slack"/> from the ankle, when farther.</summary>
+        private static Vector2 WithinSlack(Vector2 ankle, Vector2 held, float slack)
+        {
+            var d = held - ankle;
+            float length = d.Length();
+            return length > slack ? ankle + d * (slack / length) : held;
         }
 
         private static Vector2 Horizontal(Vector3 p) => new Vector2(p.X, p.Z);

@@ -32,7 +32,7 @@ namespace KinectMocap
                     contacts.Detect(each, times, solver, 0, settings.FootLockBlendFrames),
                     contacts.Detect(each, times, solver, 1, settings.FootLockBlendFrames),
                 };
-                ContactLock.Apply(each, planted, solver, settings.FootLockBlendFrames);
+                ContactLock.Apply(each, planted, solver, settings.FootLockBlendFrames, settings.FootLockSlackMetres);
                 for (int i = 0; i < each.Length; i++)
                     poses.Set(i, each[i]);
             }

@@ -186,6 +186,7 @@ namespace KinectMocap
             var feet = new FootHeight(avatar);
             var truthFeet = new FootHeight(Motion.Avatar);
             var skate = new FootSkate(new[] { 0, 1 });
+            var truthSkate = new FootSkate(new[] { 0, 1 });
             var flips = new LeftRightFlips();
             var bakedFeet = new Vector3[2];
             var trueFeet = new Vector3[2];
@@ -226,6 +227,7 @@ namespace KinectMocap
                 feet.Add(h[0], h[1]);
                 truthFeet.Add(trueHeights[0], trueHeights[1]);
                 skate.Add(bakedFeet, trueFeet, trueHeights);
+                truthSkate.Add(trueFeet, trueFeet, trueHeights);
                 flips.Add(body.Positions, truth);
             }
             if (result.FramesScored == 0)
@@ -277,6 +279,7 @@ namespace KinectMocap
             result.TruthLowestFootMetres = truthFeet.Lowest;
             result.SkatePerContactMillimetres = skate.MeanPerContactMillimetres;
             result.SkatePerFrameMillimetres = skate.MeanMillimetres;
+            result.TruthSkatePerContactMillimetres = truthSkate.MeanPerContactMillimetres;
             result.Contacts = skate.Contacts;
             result.FlippedFrames = flips.FlippedFrames;
             return result;

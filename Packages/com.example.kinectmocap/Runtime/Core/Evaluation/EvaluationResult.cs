@@ -71,6 +71,11 @@ namespace KinectMocap
         /// <summary>The same travel, mm per planted foot-frame.</summary>
         public double SkatePerFrameMillimetres { get; internal set; }
 
+        /// <summary>The truth's own foot bones' travel by the same measure, mm per contact: a performer's
+        /// ankle moves up to 1 cm a frame and still counts as planted (it rolls forward as the heel lifts),
+        /// so a result that reproduced the truth exactly would score this, not 0.</summary>
+        public double TruthSkatePerContactMillimetres { get; internal set; }
+
         /// <summary>Stances counted (runs of planted frames of one foot).</summary>
         public long Contacts { get; internal set; }
 

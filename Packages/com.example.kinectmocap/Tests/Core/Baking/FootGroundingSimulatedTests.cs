@@ -150,6 +150,11 @@ namespace KinectMocap.Tests
             TestContext.WriteLine($"{clip}: {without} frames without contact, {changed} of {free.FrameCount - without} with contact changed");
             Assert.That(without, Is.GreaterThan(0), "the take needs frames without contact for this test to mean anything");
             Assert.That(changed, Is.GreaterThan(0), "the lock did something");
+            // Against the truth rather than the detector: at the top of each hop (the performer 20 cm or more
+            // up, frames 4-7 of 12) both feet are in the air, and no frame there is touched.
+            foreach (int start in new[] { 50, 120 })
+                for (int i = 4; i <= 7; i++)
+                    Assert.That(Same(free.Poses[start + i], locked.Poses[start + i]), Is.True, $"frame {start + i}, in the air, was changed by the lock");
         }
 
         private static bool Same(HumanoidPose a, HumanoidPose b)
