@@ -63,7 +63,8 @@ namespace KinectMocap
         /// before the spot follows it: noise inside it is held still, motion beyond it (a foot pivoting
         /// through a turn, the sensor's slow drift, the ankle rolling as the heel lifts) is followed rather
         /// than fought by bending the legs. 4 cm by default; 0.15 (the lock's largest correction) holds
-        /// every contact on one spot, stiller on walking but at a higher limb direction cost
+        /// nearly every contact on one spot, as the lock did before, stiller on walking but at a higher
+        /// limb direction cost
         /// (Documentation~/retargeting.md, "Feet and floor").</summary>
         public float FootLockSlackMetres = 0.04f;
     }

@@ -131,7 +131,7 @@ namespace KinectMocap.Tests
             }
             // Both feet count as planted through the whole pivot. Measured +0.31° (fitted) and +0.16° (white),
             // jitter x1.09 and x1.23 (a 3 cm slack: +0.13°, +0.06°); holding one spot per contact bent the legs by
-            // up to 27° there: +4.6° and +4.4°, jitter x2.5-4.3.
+            // up to 27° there: +4.8° and +4.4°, jitter x2.5-4.9.
             Assert.That(cost, Is.LessThan(0.4), "mean limb direction cost, degrees");
             Assert.That(jitter, Is.LessThan(1.35), "joint jitter, lock on against off");
             Assert.That(oneSpotCost, Is.GreaterThan(1.0), "holding one spot: the case the slack is for");
