@@ -399,7 +399,8 @@ namespace KinectMocap.Cli
             Row("left/right flips, frames", r => r.FlippedFrames.ToString(CultureInfo.InvariantCulture));
             context.Console.Write(table);
             var truth = results[0];
-            context.WriteLine($"truth: jitter {N(truth.TruthJitter, "0")} m/s3, lowest foot {N(100 * truth.TruthLowestFootMetres, "0.0")} cm");
+            context.WriteLine($"truth: jitter {N(truth.TruthJitter, "0")} m/s3, lowest foot {N(100 * truth.TruthLowestFootMetres, "0.0")} cm, " +
+                              $"skate {N(truth.TruthSkatePerContactMillimetres, "0.0")} mm per contact (its own ankle roll, measured the same way)");
         }
 
         private static string Triple(double a, double b, double c) => $"{N(a, "0.00")} / {N(b, "0.00")} / {N(c, "0.0")}";
@@ -477,6 +478,7 @@ namespace KinectMocap.Cli
             Number(w, "truthLowestMetres", r.TruthLowestFootMetres);
             Number(w, "skateMillimetresPerContact", r.SkatePerContactMillimetres);
             Number(w, "skateMillimetresPerFrame", r.SkatePerFrameMillimetres);
+            Number(w, "truthSkateMillimetresPerContact", r.TruthSkatePerContactMillimetres);
             w.WriteNumber("contacts", r.Contacts);
             w.WriteEndObject();
             w.WriteNumber("flippedFrames", r.FlippedFrames);

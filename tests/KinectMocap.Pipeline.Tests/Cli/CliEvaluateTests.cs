@@ -85,6 +85,8 @@ namespace KinectMocap.Pipeline.Tests
                 Assert.That(r.GetProperty("framesScored").GetInt32(), Is.GreaterThan(200));
                 // The clip's performer stands on the floor: its feet are measured from its own rest feet.
                 Assert.That(r.GetProperty("feet").GetProperty("truthLowestMetres").GetDouble(), Is.InRange(-0.03, 0.05));
+                // A real walker's ankle rolls at toe-off: its own travel per contact is centimetres, not zero.
+                Assert.That(r.GetProperty("feet").GetProperty("truthSkateMillimetresPerContact").GetDouble(), Is.InRange(5.0, 60.0));
                 Assert.That(r.GetProperty("limbsDegrees").GetProperty("mean").GetDouble(), Is.InRange(0.5, 20.0), "noisy at 1.7-4.3 m, not broken");
             }
         }
