@@ -1,6 +1,7 @@
 // Finds a sensor's clock offset (and, on long takes, its drift) against the reference sensor from the
 // recordings alone: cross-correlating motion signals both sensors see, then refining the peak.
 using System;
+using System.Collections.Generic;
 
 namespace KinectMocap
 {
@@ -28,34 +29,30 @@ namespace KinectMocap
             Estimate(reference, referencePose, other, otherPose, true);
 
         /// <summary>The clock of <paramref name="other"/> against <paramref name="reference"/> before B's pose is
-        /// known (what <c>calibrate</c> needs first): B is tried at four yaws and the best-scoring estimate kept
-        /// (the heading channels need the yaw within about 20°); heights assume level sensors; no position
-        /// refinement. Re-estimate with the calibrated pose for the full estimate. Throws MocapFormatException
+        /// known (what <c>calibrate</c> needs first): only the channels that do not depend on B's yaw (turning
+        /// rate, hip speed, hand distance, heights, speed; heights assume level sensors), no position refinement.
+        /// The heading channels are left out because with B's yaw guessed they are worse than none: a yaw 15° off
+        /// reads, during a 60°/s turn, as a clock 250 ms off, and the calibration then absorbs that clock error as
+        /// a rotation about the performer (8° and 35 cm for a sensor at 120°) that the posed estimate can no
+        /// longer see. Re-estimate with the calibrated pose for the full estimate. Throws MocapFormatException
         /// like the posed overload.</summary>
-        public ClockEstimate EstimateUnposed(BodyRecording reference, BodyRecording other)
-        {
-            ClockEstimate? best = null;
-            MocapFormatException? failure = null;
-            // The heading channels are cos 2θ, sin 2θ: yaws 0°, 45°, 90° and 135° for B come within 22.5° of any yaw.
-            for (int trial = 0; trial < 4; trial++)
-            {
-                var yaw = new RigidPose(System.Numerics.Vector3.Zero,
-                    System.Numerics.Quaternion.CreateFromAxisAngle(System.Numerics.Vector3.UnitY, trial * MathF.PI / 4f));
-                try
-                {
-                    var e = Estimate(reference, RigidPose.Identity, other, yaw, false);
-                    if (best == null || e.Score > best.Score)
-                        best = e;
-                }
-                catch (MocapFormatException e)
-                {
-                    failure = e;
-                }
-            }
-            return best ?? throw failure!;
-        }
+        public ClockEstimate EstimateUnposed(BodyRecording reference, BodyRecording other) =>
+            Estimate(reference, RigidPose.Identity, other, RigidPose.Identity, false, 1)[0];
 
-        private ClockEstimate Estimate(BodyRecording reference, RigidPose referencePose, BodyRecording other, RigidPose otherPose, bool posed)
+        /// <summary>Up to <paramref name="count"/> candidate clocks before B's pose is known, best score first: the
+        /// highest local maxima of the unposed score at least <see cref="PeakSeparationSeconds"/> apart, each
+        /// refined as <see cref="EstimateUnposed"/> refines its one. A looping or periodic motion (a stride, a
+        /// turn) scores nearly as high a period off; calibrating at each candidate tells them apart.</summary>
+        internal IReadOnlyList<ClockEstimate> UnposedCandidates(BodyRecording reference, BodyRecording other, int count) =>
+            Estimate(reference, RigidPose.Identity, other, RigidPose.Identity, false, count);
+
+        /// <summary>Candidate peaks closer than this (s) are one peak: 0.25, under half a marching stride.</summary>
+        public const double PeakSeparationSeconds = 0.25;
+
+        private ClockEstimate Estimate(BodyRecording reference, RigidPose referencePose, BodyRecording other, RigidPose otherPose, bool posed) =>
+            Estimate(reference, referencePose, other, otherPose, posed, 1)[0];
+
+        private List<ClockEstimate> Estimate(BodyRecording reference, RigidPose referencePose, BodyRecording other, RigidPose otherPose, bool posed, int count)
         {
             if (reference == null)
                 throw new ArgumentNullException(nameof(reference));
@@ -66,7 +63,7 @@ namespace KinectMocap
             var a = new MotionSignature(reference, referencePose, step);
             var b = new MotionSignature(other, otherPose, step);
             int channels = 0;
-            for (int c = 0; c < MotionSignature.Channels; c++)
+            for (int c = 0; c < (posed ? MotionSignature.Channels : MotionSignature.FirstHeadingChannel); c++)
                 if (a.Usable[c] && b.Usable[c])
                     channels++;
             if (channels == 0 || a.Count < 30 || b.Count < 30)
@@ -76,25 +73,56 @@ namespace KinectMocap
             int maxLag = (int)Math.Min(int.MaxValue / 2, SearchSeconds * BodyFrame.TicksPerSecond / step);
             int loLag = Math.Max(-maxLag, minOverlap - a.Count);
             int hiLag = Math.Min(maxLag, b.Count - minOverlap);
-            double best = double.NegativeInfinity;
+            var scores = new double[hiLag - loLag + 1];
+            double top = double.NegativeInfinity;
             int bestLag = 0;
             for (int lag = loLag; lag <= hiLag; lag++)
             {
-                double s = Score(a, b, lag, 0, a.Count, out int overlap);
-                if (overlap >= minOverlap && s > best)
+                double s = Score(a, b, lag, 0, a.Count, out int overlap, false, posed);
+                scores[lag - loLag] = overlap >= minOverlap ? s : double.NegativeInfinity;
+                if (overlap >= minOverlap && s > top)
                 {
-                    best = s;
+                    top = s;
                     bestLag = lag;
                 }
             }
-            if (double.IsNegativeInfinity(best))
+            if (double.IsNegativeInfinity(top))
                 throw new MocapFormatException($"cannot estimate the clock offset of '{other.SourceName}': the recordings do not overlap by {minOverlap} frames within {SearchSeconds} s of their starts", other.SourceName);
+            var found = new List<ClockEstimate> { Finish(reference, referencePose, other, otherPose, posed, a, b, bestLag, step) };
+            if (count > 1)
+            {
+                int separation = Math.Max(1, (int)(PeakSeparationSeconds * BodyFrame.TicksPerSecond / step));
+                var peaks = new List<int>();
+                for (int i = 0; i < scores.Length; i++)
+                {
+                    if (double.IsNegativeInfinity(scores[i]) || i + loLag == bestLag)
+                        continue;
+                    bool peak = true;
+                    for (int d = -separation; d <= separation && peak; d++)
+                        if (d != 0 && i + d >= 0 && i + d < scores.Length && (scores[i + d] > scores[i] || scores[i + d] == scores[i] && d < 0))
+                            peak = false;
+                    if (peak && Math.Abs(i + loLag - bestLag) > separation)
+                        peaks.Add(i);
+                }
+                peaks.Sort((x, y) => scores[y].CompareTo(scores[x]));
+                for (int p = 0; p < peaks.Count && found.Count < count; p++)
+                    found.Add(Finish(reference, referencePose, other, otherPose, posed, a, b, peaks[p] + loLag, step));
+            }
+            return found;
+        }
+
+        /// <summary>The estimate around one coarse peak: sub-frame refinement, drift on long overlaps, and with
+        /// the poses given the position refinement.</summary>
+        private ClockEstimate Finish(BodyRecording reference, RigidPose referencePose, BodyRecording other, RigidPose otherPose, bool posed,
+            MotionSignature a, MotionSignature b, int bestLag, long step)
+        {
+            double best = double.NegativeInfinity;
             // The coarse score favours fuller overlaps, so its peak can sit a frame or two off; recentring the
             // fit on its own vertex removes the bias of a lopsided window.
             double tau = bestLag;
             for (int pass = 0; pass < 4; pass++)
             {
-                double next = Refine(a, b, tau, 0, a.Count, out best);
+                double next = Refine(a, b, tau, 0, a.Count, posed, out best);
                 bool settled = Math.Round(next) == Math.Round(tau);
                 tau = next;
                 if (settled && pass > 0)
@@ -116,7 +144,7 @@ namespace KinectMocap
                 for (int w = 0; w < count; w++)
                 {
                     int from = first + w * length;
-                    double local = Refine(a, b, tau, from, from + length, out _);
+                    double local = Refine(a, b, tau, from, from + length, posed, out _);
                     double centre = from + 0.5 * length;
                     refer[w] = a.StartTicks + (long)Math.Round(centre * step);
                     sensor[w] = b.StartTicks + (long)Math.Round((centre + local) * step);
@@ -136,14 +164,15 @@ namespace KinectMocap
         /// shorter signal's length (so a partial overlap scores less), or with <paramref name="perOverlap"/> by the
         /// samples compared (the correlation proper, which the refinement needs: the overlap's own slope would
         /// pull the peak towards the lag of fullest overlap).</summary>
-        internal static double Score(MotionSignature a, MotionSignature b, double lag, int from, int to, out int overlap, bool perOverlap = false)
+        internal static double Score(MotionSignature a, MotionSignature b, double lag, int from, int to, out int overlap, bool perOverlap = false, bool headings = true)
         {
             double sum = 0, weights = 0;
             overlap = 0;
             int lo = Math.Max(from, (int)Math.Ceiling(-lag));
             int hi = Math.Min(to - 1, (int)Math.Floor(b.Count - 1 - lag));
             bool integral = lag == Math.Floor(lag);
-            for (int c = 0; c < MotionSignature.Channels; c++)
+            int channels = headings ? MotionSignature.Channels : MotionSignature.FirstHeadingChannel;
+            for (int c = 0; c < channels; c++)
             {
                 if (!a.Usable[c] || !b.Usable[c])
                     continue;
@@ -175,7 +204,7 @@ namespace KinectMocap
         /// scores at the integer lags within ±4 samples peaks (over samples [from, to) of a). The score's noise
         /// is piecewise linear between integer lags, so the arg-max of interpolated scores would stick to
         /// integers; the fit averages it out over the broad peak of a smooth motion.</summary>
-        private static double Refine(MotionSignature a, MotionSignature b, double centre, int from, int to, out double score)
+        private static double Refine(MotionSignature a, MotionSignature b, double centre, int from, int to, bool headings, out double score)
         {
             const int radius = 4;
             int c0 = (int)Math.Round(centre);
@@ -183,7 +212,7 @@ namespace KinectMocap
             score = double.NegativeInfinity;
             for (int d = -radius; d <= radius; d++)
             {
-                double v = Score(a, b, c0 + d, from, to, out int overlap, perOverlap: true);
+                double v = Score(a, b, c0 + d, from, to, out int overlap, true, headings);
                 if (overlap == 0)
                     continue;
                 score = Math.Max(score, v);

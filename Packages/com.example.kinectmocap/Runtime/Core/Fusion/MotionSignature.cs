@@ -11,13 +11,32 @@ namespace KinectMocap
     /// the mean speed of the left/right midpoints and the head, and cos 2θ, sin 2θ of the undirected hip and
     /// shoulder line's angle θ in the reference space (sharp for turns; they need the poses' yaw to be about
     /// right). Heights use the pose's up (reference +Y). Each channel carries a weight, the autocorrelation of
-    /// its raw values 5 samples (1/6 s) apart, clamped to [0, 1]: motion is smooth over that span and sensor
+    /// its raw values <see cref="WeightLag"/> samples apart, clamped to [0, 1]: motion is smooth over that span and sensor
     /// noise is not, so a channel that is mostly noise (a height that never changes) counts for nothing. The
     /// body followed is, per frame, the one with the most joints seen. Offline; allocates.</summary>
     internal sealed class MotionSignature
     {
         public const int Channels = 8;
+
+        /// <summary>Channels from this one on (cos 2θ, sin 2θ) depend on the pose's yaw; those before do not.</summary>
+        public const int FirstHeadingChannel = 6;
+
+        /// <summary>Samples apart at which a channel's autocorrelation gives its weight: 2 (1/15 s). Motion is smooth
+        /// over that span and sensor noise is not; a longer lag would read a fast periodic motion as noise (at 5
+        /// samples the half-stride of marching on the spot, 0.55 s, correlates negatively and its channels
+        /// counted for nothing). Two samples, not one, because resampling B onto A's grid interpolates
+        /// neighbouring frames, which correlates consecutive samples' noise.</summary>
+        private const int WeightLag = 2;
         private const int Span = 2;
+
+        /// <summary>Half the span (samples) of the turning rate: 5 (1/3 s). The hip and shoulder line's angle is
+        /// noisy (1.5 cm per joint is about 3° of line), and over ±2 samples its rate was mostly noise (weight
+        /// 0.29 on a 60°/s turn, too little to use); it is the one yaw-free channel a turn on the spot has.</summary>
+        private const int TurnSpan = 5;
+
+        /// <summary>A channel with a lower weight is left out: 0.15. (0.3 left marching on the spot seen from behind
+        /// at three times the noise with no channel at all; the weights scale each channel's say anyway.)</summary>
+        private const double MinWeight = 0.15;
 
         private static readonly KinectV2Joint[] s_points =
         {
@@ -37,7 +56,10 @@ namespace KinectMocap
             Weights = new double[Channels];
             int points = s_points.Length;
             var p = new Vector3[Count * points];
-            var seen = new bool[Count];
+            // Per point and sample: seen at all (Tracked or Inferred). Each channel needs only its own points, so a
+            // sensor behind the performer, whose view of the hands comes and goes, still gives the hip, turning
+            // and height channels (requiring all 16 points left 103 of 247 samples of a walk seen from behind).
+            var seen = new bool[Count * points];
             var stream = new AlignedStream(recording, ClockModel.Identity);
             var frame = new BodyFrame(recording.JointSet);
             for (int i = 0; i < Count; i++)
@@ -47,14 +69,12 @@ namespace KinectMocap
                 var body = Busiest(frame);
                 if (body == null)
                     continue;
-                bool ok = true;
-                for (int q = 0; q < points && ok; q++)
+                for (int q = 0; q < points; q++)
                 {
                     int j = (int)s_points[q];
-                    ok = body.States[j] != JointTrackingState.NotTracked;
+                    seen[i * points + q] = body.States[j] != JointTrackingState.NotTracked;
                     p[i * points + q] = pose.TransformPoint(body.Positions[j]);
                 }
-                seen[i] = ok;
             }
             for (int c = 0; c < Channels; c++)
             {
@@ -63,36 +83,57 @@ namespace KinectMocap
                     Values[c][i] = float.NaN;
             }
             Vector3 P(int i, int q) => p[i * points + q];
+            // Whether points [first, last] are all seen at sample i.
+            bool Seen(int i, int first, int last)
+            {
+                if (i < 0 || i >= Count)
+                    return false;
+                for (int q = first; q <= last; q++)
+                    if (!seen[i * points + q])
+                        return false;
+                return true;
+            }
             for (int i = Span; i + Span < Count; i++)
             {
-                if (!seen[i] || !seen[i - Span] || !seen[i + Span])
-                    continue;
                 float dt = 2 * Span * stepTicks / (float)BodyFrame.TicksPerSecond;
-                var before = Line(P(i - Span, 1) - P(i - Span, 2) + P(i - Span, 3) - P(i - Span, 4));
-                var after = Line(P(i + Span, 1) - P(i + Span, 2) + P(i + Span, 3) - P(i + Span, 4));
-                if (Vector2.Dot(before, after) < 0f)
-                    after = -after;
-                Values[0][i] = MathF.Atan2(before.X * after.Y - before.Y * after.X, Vector2.Dot(before, after)) / dt;
-                Values[1][i] = (P(i + Span, 0).Y - P(i - Span, 0).Y) / dt;
-                Values[2][i] = Vector3.Distance(P(i, 5), P(i, 6));
-                Values[3][i] = 0.5f * (P(i, 7).Y + P(i, 8).Y) - P(i, 0).Y;
-                Values[4][i] = 0.5f * (P(i, 9).Y + P(i, 10).Y) - P(i, 0).Y;
-                float speed = Vector3.Distance(P(i + Span, 15), P(i - Span, 15));
-                for (int q = 5; q < 15; q += 2)
-                    speed += Vector3.Distance(P(i + Span, q) + P(i + Span, q + 1), P(i - Span, q) + P(i - Span, q + 1)) * 0.5f;
-                Values[5][i] = speed / 6f / dt;
-                var line = Line(P(i, 1) - P(i, 2) + P(i, 3) - P(i, 4));
-                float angle = 2f * MathF.Atan2(line.Y, line.X);
-                if (line != Vector2.Zero)
+                if (Seen(i - TurnSpan, 1, 4) && Seen(i + TurnSpan, 1, 4))
                 {
-                    Values[6][i] = MathF.Cos(angle);
-                    Values[7][i] = MathF.Sin(angle);
+                    var before = Line(P(i - TurnSpan, 1) - P(i - TurnSpan, 2) + P(i - TurnSpan, 3) - P(i - TurnSpan, 4));
+                    var after = Line(P(i + TurnSpan, 1) - P(i + TurnSpan, 2) + P(i + TurnSpan, 3) - P(i + TurnSpan, 4));
+                    if (Vector2.Dot(before, after) < 0f)
+                        after = -after;
+                    Values[0][i] = MathF.Atan2(before.X * after.Y - before.Y * after.X, Vector2.Dot(before, after)) / (dt * TurnSpan / Span);
+                }
+                if (Seen(i - Span, 0, 0) && Seen(i + Span, 0, 0))
+                    Values[1][i] = (P(i + Span, 0).Y - P(i - Span, 0).Y) / dt;
+                if (Seen(i, 5, 6))
+                    Values[2][i] = Vector3.Distance(P(i, 5), P(i, 6));
+                if (Seen(i, 7, 8) && Seen(i, 0, 0))
+                    Values[3][i] = 0.5f * (P(i, 7).Y + P(i, 8).Y) - P(i, 0).Y;
+                if (Seen(i, 9, 10) && Seen(i, 0, 0))
+                    Values[4][i] = 0.5f * (P(i, 9).Y + P(i, 10).Y) - P(i, 0).Y;
+                if (Seen(i - Span, 5, 15) && Seen(i + Span, 5, 15))
+                {
+                    float speed = Vector3.Distance(P(i + Span, 15), P(i - Span, 15));
+                    for (int q = 5; q < 15; q += 2)
+                        speed += Vector3.Distance(P(i + Span, q) + P(i + Span, q + 1), P(i - Span, q) + P(i - Span, q + 1)) * 0.5f;
+                    Values[5][i] = speed / 6f / dt;
+                }
+                if (Seen(i, 1, 4))
+                {
+                    var line = Line(P(i, 1) - P(i, 2) + P(i, 3) - P(i, 4));
+                    float angle = 2f * MathF.Atan2(line.Y, line.X);
+                    if (line != Vector2.Zero)
+                    {
+                        Values[6][i] = MathF.Cos(angle);
+                        Values[7][i] = MathF.Sin(angle);
+                    }
                 }
             }
             for (int c = 0; c < Channels; c++)
             {
-                Weights[c] = Math.Max(0.0, Math.Min(1.0, Autocorrelation(Values[c], 5)));
-                Usable[c] = Normalise(Values[c]) && Weights[c] >= 0.3;
+                Weights[c] = Math.Max(0.0, Math.Min(1.0, Autocorrelation(Values[c], WeightLag)));
+                Usable[c] = Normalise(Values[c]) && Weights[c] >= MinWeight;
             }
         }
 

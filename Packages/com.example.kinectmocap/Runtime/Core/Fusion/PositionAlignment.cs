@@ -4,9 +4,10 @@ using System;
 
 namespace KinectMocap
 {
-    /// <summary>The motion signature's correlation peak is broad on smooth motion (a slow turn), so it can sit a
-    /// frame or two off; joint positions pin the instant far more tightly. For each trial offset within
-    /// ±<see cref="RadiusFrames"/> frames in quarter-frame steps, the frames are paired as calibration pairs them
+    /// <summary>The motion signature's correlation peak is broad on smooth motion (a slow turn), so it can sit
+    /// frames off (4 frames on a turn seen side-on with twice the noise); joint positions pin the instant far
+    /// more tightly. For each trial offset, whole frames within ±<see cref="RadiusFrames"/> and then quarter
+    /// frames within a frame of the best, the frames are paired as calibration pairs them
     /// (<see cref="CalibrationPairs"/>), the pose is refitted from the given one (weighted Horn refits, the
     /// back-view labelling re-chosen per frame) and scored by the calibration's truncated cost per frame: a
     /// refit matters, since a lag during a turn looks like a small rotation that a fixed pose would blame on
@@ -14,7 +15,7 @@ namespace KinectMocap
     /// Offline; allocates; single-threaded.</summary>
     internal static class PositionAlignment
     {
-        public const double RadiusFrames = 2.0;
+        public const double RadiusFrames = 6.0;
         private const int StepsPerFrame = 4;
 
         /// <summary>The refined offset (ticks, B minus A), or the clock's own when the pose does not bring the
@@ -26,33 +27,54 @@ namespace KinectMocap
             if (reference.JointSet.Count != CalibrationPairs.Joints || other.JointSet.Count != CalibrationPairs.Joints)
                 return offset;
             var s = new CalibrationSettings();
-            int steps = (int)(RadiusFrames * StepsPerFrame);
-            var costs = new double[2 * steps + 1];
+            // τ as the calibration settled it for this pose and clock: twice the median pair distance.
+            var atClock = CalibrationPairs.Build(reference, other, clock, s.MinConfidence, s.MinJointsPerFrame);
+            if (atClock.Count < s.MinPairedFrames)
+                return offset;
+            var given = otherInReference;
+            float tau = SensorCalibrator.Widened(atClock, s, new CalibrationFit(atClock, s), ref given).Threshold;
             double rate = clock.Rate > 0 ? clock.Rate : 1.0;
-            for (int k = -steps; k <= steps; k++)
+            var check = new CalibrationResult();
+            // The truncated cost per paired frame with B's clock shifted by x frames and the pose refitted.
+            double Cost(double x, bool checkInliers)
             {
-                var trial = new ClockModel(offset + k * (double)stepTicks / StepsPerFrame, rate);
+                var trial = new ClockModel(offset + x * stepTicks, rate);
                 var pairs = CalibrationPairs.Build(reference, other, trial, s.MinConfidence, s.MinJointsPerFrame);
-                costs[k + steps] = double.PositiveInfinity;
                 if (pairs.Count < s.MinPairedFrames)
-                    continue;
-                var fit = new CalibrationFit(pairs, s);
+                    return double.PositiveInfinity;
+                var fit = new CalibrationFit(pairs, s, tau);
                 var pose = fit.Refine(otherInReference);
-                if (k == 0)
+                if (checkInliers)
                 {
-                    var check = new CalibrationResult();
                     fit.Statistics(pose, check);
                     if (!(check.InlierShare >= s.MinInlierShare))
-                        return offset;
+                        return double.NaN;
                 }
-                costs[k + steps] = fit.Cost(pose) / pairs.Count;
+                return fit.Cost(pose) / pairs.Count;
             }
+            // Whole frames first over ±RadiusFrames, then quarter frames within a frame of the best.
+            int radius = (int)RadiusFrames;
+            var coarse = new double[2 * radius + 1];
+            for (int k = -radius; k <= radius; k++)
+            {
+                coarse[k + radius] = Cost(k, k == 0);
+                if (double.IsNaN(coarse[k + radius]))
+                    return offset;
+            }
+            int bestFrame = 0;
+            for (int i = 1; i < coarse.Length; i++)
+                if (coarse[i] < coarse[bestFrame])
+                    bestFrame = i;
+            if (bestFrame == 0 || bestFrame == coarse.Length - 1 || double.IsInfinity(coarse[bestFrame]))
+                return offset;
+            double centre = bestFrame - radius;
+            var costs = new double[2 * StepsPerFrame + 1];
+            for (int x = -StepsPerFrame; x <= StepsPerFrame; x++)
+                costs[x + StepsPerFrame] = x % StepsPerFrame == 0 ? coarse[bestFrame + x / StepsPerFrame] : Cost(centre + (double)x / StepsPerFrame, false);
             int best = 0;
             for (int i = 1; i < costs.Length; i++)
                 if (costs[i] < costs[best])
                     best = i;
-            if (best == 0 || best == costs.Length - 1 || double.IsInfinity(costs[best]))
-                return offset;
             // Least-squares parabola v = p + q x + r x² through the finite costs within a frame of the lowest:
             // the cost is flat near its minimum and noisy, so more points steady the vertex.
             var parabola = new ParabolaFit();
@@ -66,7 +88,7 @@ namespace KinectMocap
             double vertex = 0.0;
             if (parabola.Count >= 5 && parabola.TryFit(out double q, out double r) && r > 0)
                 vertex = Math.Max(-StepsPerFrame, Math.Min(StepsPerFrame, -q / (2 * r)));
-            return offset + (best - steps + vertex) * stepTicks / StepsPerFrame;
+            return offset + (centre + (best - StepsPerFrame + vertex) / StepsPerFrame) * stepTicks;
         }
     }
 }

@@ -19,5 +19,9 @@ namespace KinectMocap
         /// <summary>Two clearly different transforms fit about equally well (the front/back ambiguity of a
         /// body seen only from behind, or a near-symmetric pose held throughout).</summary>
         AmbiguousFit = 5,
+        /// <summary>Parts of the take want clearly different transforms (a block of about 2 s refits more than
+        /// <see cref="CalibrationSettings.MaxBlockDegrees"/> or <see cref="CalibrationSettings.MaxBlockMetres"/>
+        /// away): usually a wrong clock offset, which during a turn looks like a rotation about the performer.</summary>
+        InconsistentFit = 6,
     }
 }

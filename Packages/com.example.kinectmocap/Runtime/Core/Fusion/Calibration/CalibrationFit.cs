@@ -23,17 +23,26 @@ namespace KinectMocap
         private readonly float[] _weights;
         private readonly bool[] _swapped;
 
-        public CalibrationFit(CalibrationPairs pairs, CalibrationSettings settings)
+        public CalibrationFit(CalibrationPairs pairs, CalibrationSettings settings) : this(pairs, settings, settings.InlierThreshold)
+        {
+        }
+
+        /// <summary>With the inlier distance τ (m) given rather than the settings' (the calibrator widens it to the data's noise).</summary>
+        public CalibrationFit(CalibrationPairs pairs, CalibrationSettings settings, float threshold)
         {
             _pairs = pairs;
             _s = settings;
-            _tau2 = settings.InlierThreshold * settings.InlierThreshold;
+            Threshold = threshold;
+            _tau2 = threshold * threshold;
             int capacity = Math.Max(pairs.Count, settings.SampleFrames) * J;
             _source = new Vector3[capacity];
             _target = new Vector3[capacity];
             _weights = new float[capacity];
             _swapped = new bool[pairs.Count];
         }
+
+        /// <summary>The inlier distance τ, metres.</summary>
+        public float Threshold { get; }
 
         /// <summary>Whether B's labels were swapped in each paired frame under the last transform evaluated by <see cref="Statistics"/>.</summary>
         public bool[] Swapped => _swapped;
@@ -66,7 +75,7 @@ namespace KinectMocap
                         continue;
                     var fit = RigidAlignment.Solve(_source.AsSpan(0, n), _target.AsSpan(0, n));
                     // A wrong labelling combination rarely fits its own sample; skipping it saves scoring it.
-                    if (!fit.IsRotationUnique || fit.RootMeanSquareError > _s.InlierThreshold)
+                    if (!fit.IsRotationUnique || fit.RootMeanSquareError > Threshold)
                         continue;
                     var pose = new RigidPose(fit.Translation, fit.Rotation);
                     hypotheses.Add((pose, Cost(pose)));
@@ -196,6 +205,30 @@ namespace KinectMocap
             double e0 = Math.Sqrt(Math.Max(0, values[0])), e1 = Math.Sqrt(Math.Max(0, values[1])), e2 = Math.Sqrt(Math.Max(0, values[2]));
             double hi = Math.Max(e0, Math.Max(e1, e2)), lo = Math.Min(e0, Math.Min(e1, e2));
             result.PrincipalSpreads = new Vector3((float)hi, (float)(e0 + e1 + e2 - hi - lo), (float)lo);
+        }
+
+        /// <summary>The median distance (m) over every usable joint pair of <paramref name="pose"/>, each frame in its
+        /// cheaper labelling, outliers included: the scale of the data's noise (0 when nothing pairs).</summary>
+        public double MedianDistance(RigidPose pose)
+        {
+            var m = Matrix4x4.CreateFromQuaternion(pose.Rotation);
+            var t = pose.Position;
+            var distances = new List<float>();
+            for (int f = 0; f < _pairs.Count; f++)
+            {
+                bool swap = ChooseLabelling(f, m, t);
+                int o = f * J;
+                for (int k = 0; k < J; k++)
+                {
+                    int kb = o + (swap ? CalibrationPairs.Opposite(k) : k);
+                    if (_pairs.ConfidenceA[o + k] != 0f && _pairs.ConfidenceB[kb] != 0f)
+                        distances.Add((Vector3.Transform(_pairs.B[kb], m) + t - _pairs.A[o + k]).Length());
+                }
+            }
+            if (distances.Count == 0)
+                return 0.0;
+            distances.Sort();
+            return distances[distances.Count / 2];
         }
 
         /// <summary>The MSAC cost of a transform over every paired frame.</summary>

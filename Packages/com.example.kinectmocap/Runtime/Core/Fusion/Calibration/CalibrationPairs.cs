@@ -103,6 +103,22 @@ namespace KinectMocap
             return pairs;
         }
 
+        /// <summary>Paired frames [<paramref name="from"/>, <paramref name="from"/> + <paramref name="count"/>) as pairs of their own (copies).</summary>
+        public CalibrationPairs Slice(int from, int count)
+        {
+            var slice = new CalibrationPairs { Count = count, FramesWithBody = count };
+            int o = from * Joints, n = count * Joints;
+            slice.A = new Vector3[n];
+            slice.B = new Vector3[n];
+            slice.ConfidenceA = new float[n];
+            slice.ConfidenceB = new float[n];
+            Array.Copy(A, o, slice.A, 0, n);
+            Array.Copy(B, o, slice.B, 0, n);
+            Array.Copy(ConfidenceA, o, slice.ConfidenceA, 0, n);
+            Array.Copy(ConfidenceB, o, slice.ConfidenceB, 0, n);
+            return slice;
+        }
+
         private void Add(Body a, Body b, float minConfidence, int minJoints)
         {
             int start = _a.Count;

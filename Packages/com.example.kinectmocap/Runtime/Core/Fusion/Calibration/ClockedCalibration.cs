@@ -1,6 +1,7 @@
 // Calibration when the sensors' clocks are unknown: the clock offset (and drift) estimated from the motion
 // with ClockEstimator, exactly as fusion does, then the pose; then the clock again with that pose.
 using System;
+using System.Collections.Generic;
 
 namespace KinectMocap
 {
@@ -9,6 +10,9 @@ namespace KinectMocap
     public sealed class ClockedCalibration
     {
         private const int MaxRounds = 3;
+        private const int Candidates = 4;
+        private const double SamePeriod = 1.03;
+        private const double FullOverlap = 0.75;
 
         private ClockedCalibration(CalibrationResult result, ClockModel clock, ClockEstimate? estimate)
         {
@@ -41,11 +45,37 @@ namespace KinectMocap
             if (other == null)
                 throw new ArgumentNullException(nameof(other));
             estimator ??= new ClockEstimator();
-            var estimate = estimator.EstimateUnposed(reference, other);
+            var candidates = estimator.UnposedCandidates(reference, other, Candidates);
+            var estimate = candidates[0];
             var result = SensorCalibrator.Calibrate(reference, other, estimate.Clock, settings);
+            // A periodic motion correlates nearly as well a stride (or a turn) off: the candidate whose frames a
+            // rigid transform brings closest together wins; candidates within 3% of that are the same motion a
+            // whole period off, and the best-correlated of them (the first) is kept.
+            var results = new List<CalibrationResult> { result };
+            int mostPaired = Fitted(result) ? result.PairedFrames : 0;
+            double bestMedian = double.PositiveInfinity;
+            for (int c = 1; c < candidates.Count; c++)
+            {
+                var r = SensorCalibrator.Calibrate(reference, other, candidates[c].Clock, settings);
+                results.Add(r);
+                if (Fitted(r))
+                    mostPaired = Math.Max(mostPaired, r.PairedFrames);
+            }
+            // Only candidates that pair about as much of the take as the best-paired one compete: a clock that
+            // pairs a few seconds of the ends can fit them closely by chance.
+            for (int c = 0; c < results.Count; c++)
+                if (Fitted(results[c]) && results[c].PairedFrames >= FullOverlap * mostPaired)
+                    bestMedian = Math.Min(bestMedian, results[c].PairMedian);
+            for (int c = 0; c < results.Count; c++)
+                if (Fitted(results[c]) && results[c].PairMedian <= SamePeriod * bestMedian && results[c].PairedFrames >= FullOverlap * mostPaired)
+                {
+                    estimate = candidates[c];
+                    result = results[c];
+                    break;
+                }
             // The pose and the clock each sharpen the other: a clock a frame off pairs moving joints a frame
             // apart and skews the pose; a better pose lets positions pin the clock. Two or three rounds settle.
-            for (int round = 0; round < MaxRounds && result.Success; round++)
+            for (int round = 0; round < MaxRounds && Fitted(result); round++)
             {
                 var posed = estimator.Estimate(reference, RigidPose.Identity, other, result.Transform);
                 if (Same(posed.Clock, estimate.Clock, reference.DurationTicks))
@@ -54,7 +84,7 @@ namespace KinectMocap
                     break;
                 }
                 var again = SensorCalibrator.Calibrate(reference, other, posed.Clock, settings);
-                if (!again.Success)
+                if (!Fitted(again))
                     break;
                 estimate = posed;
                 result = again;
@@ -62,6 +92,11 @@ namespace KinectMocap
             return new ClockedCalibration(result, estimate.Clock, estimate);
         }
 
+
+        /// <summary>Whether the calibration found a transform worth refining the clock with: a success, or a fit
+        /// whose blocks disagree (the signature of a clock a few frames off during a turn, which the posed
+        /// clock estimate can then correct; if it does not, the refusal stands).</summary>
+        private static bool Fitted(CalibrationResult r) => r.Success || r.Failure == CalibrationFailure.InconsistentFit;
 
         /// <summary>Whether two clocks agree within 0.1 ms over a take of <paramref name="spanTicks"/>.</summary>
         private static bool Same(ClockModel x, ClockModel y, long spanTicks)

@@ -38,13 +38,23 @@ namespace KinectMocap
                     $"for B on A's clock with B's clock offset (B − A) {(clock.OffsetTicks / 1e4).ToString("0.###", inv)} ms; " +
                     $"{pairs.FramesWithBody} frames of B have a body. Check the clock offset and that both sensors see the performer.");
 
-            var fit = new CalibrationFit(pairs, s);
-            if (!fit.TryRansac(out var pose, out double bestCost, out double rivalCost))
+            var fit = Ransac(pairs, s, out var pose, out double bestCost, out double rivalCost);
+            if (fit == null)
                 return Refuse(result, CalibrationFailure.NoConsistentFit,
-                    "no sample of frames fitted a rigid transform under either left/right labelling: the recordings do not " +
-                    "show the same motion at the same time (wrong take, wrong clock offset, or a mangled skeleton)");
+                    $"no sample of frames fitted a rigid transform within {mm(Math.Min(s.MaxInlierThreshold, s.InlierThreshold * 3.375f))} mm " +
+                    "under either left/right labelling: the recordings do not show the same motion at the same time (wrong take, " +
+                    "wrong clock offset, or a mangled skeleton)");
             pose = fit.Refine(pose);
+            fit = Widened(pairs, s, fit, ref pose);
             result.Transform = pose;
+            result.InlierThreshold = fit.Threshold;
+            result.PairMedian = fit.MedianDistance(pose);
+            if (CalibrationConsistency.Measure(pairs, s, fit.Threshold, pose, out double blockDegrees, out double blockMetres, out int blocks))
+            {
+                result.BlockDegrees = blockDegrees;
+                result.BlockMetres = blockMetres;
+                result.Blocks = blocks;
+            }
             fit.Statistics(pose, result);
             result.Ambiguity = double.IsPositiveInfinity(rivalCost) || rivalCost <= 0 ? 0.0 : Math.Min(1.0, bestCost / rivalCost);
 
@@ -52,7 +62,7 @@ namespace KinectMocap
             if (result.InlierShare < s.MinInlierShare)
                 return Refuse(result, CalibrationFailure.NoConsistentFit,
                     $"the best transform fits only {(result.InlierShare * 100).ToString("0", inv)}% of the joint pairs within " +
-                    $"{mm(s.InlierThreshold)} mm (at least {(s.MinInlierShare * 100).ToString("0", inv)}% are needed) under either " +
+                    $"{mm(fit.Threshold)} mm (at least {(s.MinInlierShare * 100).ToString("0", inv)}% are needed) under either " +
                     "left/right labelling: the sensors do not see the same consistent body (wrong take or clock offset, or one " +
                     "sensor sees only the back and the SDK mangles the skeleton)");
             var spread = result.PrincipalSpreads;
@@ -66,12 +76,55 @@ namespace KinectMocap
                 return Refuse(result, CalibrationFailure.AmbiguousFit,
                     $"two transforms more than 20° apart fit about equally well (cost ratio {result.Ambiguity.ToString("0.00", inv)}): " +
                     "the front/back of the body cannot be told apart; have the performer face between the sensors and move");
+            if (result.Blocks > 0 && (result.BlockDegrees > s.MaxBlockDegrees || result.BlockMetres > s.MaxBlockMetres))
+                return Refuse(result, CalibrationFailure.InconsistentFit,
+                    $"parts of the take want different transforms: refitted on {result.Blocks} blocks of about " +
+                    $"{CalibrationConsistency.BlockFrames / 30} s, one lies {result.BlockDegrees.ToString("0.0", inv)}° and " +
+                    $"{mm(result.BlockMetres)} mm from the whole take's (at most {s.MaxBlockDegrees.ToString("0.#", inv)}° and " +
+                    $"{mm(s.MaxBlockMetres)} mm allowed): most likely a wrong clock offset (during a turn it looks like a " +
+                    "rotation about the performer); give the offset with --clock, or record livelier motion");
             result.Message = $"fits {result.InlierJoints} joint pairs in {result.FramesUsed} of {result.PairedFrames} paired frames " +
-                             $"({(result.InlierShare * 100).ToString("0", inv)}% inliers within {mm(s.InlierThreshold)} mm), residual " +
+                             $"({(result.InlierShare * 100).ToString("0", inv)}% inliers within {mm(fit.Threshold)} mm), residual " +
                              $"RMS {mm(result.RmsResidual)} mm, median {mm(result.MedianResidual)} mm, " +
-                             $"B's labels swapped in {result.SwappedFrames} frames: {result.Quality}";
+                             $"B's labels swapped in {result.SwappedFrames} frames, blocks of about 2 s within " +
+                             $"{result.BlockDegrees.ToString("0.00", inv)}° and {mm(result.BlockMetres)} mm: {result.Quality}";
             return result;
         }
+
+        /// <summary>RANSAC at the settings' inlier distance, widened ×1.5 up to three times while no sample fits
+        /// (noisy views: three frames from behind at ×3 noise fit with an RMS near 8 cm); null when none fits.</summary>
+        private static CalibrationFit? Ransac(CalibrationPairs pairs, CalibrationSettings s, out RigidPose pose, out double bestCost, out double rivalCost)
+        {
+            float tau = s.InlierThreshold;
+            for (int attempt = 0; attempt < 4; attempt++, tau = Math.Min(s.MaxInlierThreshold, tau * 1.5f))
+            {
+                var fit = new CalibrationFit(pairs, s, tau);
+                if (fit.TryRansac(out pose, out bestCost, out rivalCost))
+                    return fit;
+            }
+            pose = RigidPose.Identity;
+            bestCost = rivalCost = double.PositiveInfinity;
+            return null;
+        }
+
+        /// <summary>The fit again with τ at twice the median joint-pair distance (about 3σ per axis), when that is
+        /// wider: a fixed τ tuned to front-on noise would drop most of a noisier view's joints and refuse, or keep
+        /// only its luckiest ones. Up to three rounds, τ in [InlierThreshold, MaxInlierThreshold]; never narrower.</summary>
+        internal static CalibrationFit Widened(CalibrationPairs pairs, CalibrationSettings s, CalibrationFit fit, ref RigidPose pose)
+        {
+            for (int round = 0; round < 3; round++)
+            {
+                float wanted = (float)Math.Min(s.MaxInlierThreshold, Math.Max(s.InlierThreshold, NoiseScale * fit.MedianDistance(pose)));
+                if (!(wanted > fit.Threshold * 1.05f))
+                    break;
+                fit = new CalibrationFit(pairs, s, wanted);
+                pose = fit.Refine(pose);
+            }
+            return fit;
+        }
+
+        /// <summary>τ over the median joint-pair distance: a 3D Gaussian's median distance is 1.54σ, so τ = 2·median ≈ 3σ.</summary>
+        private const double NoiseScale = 2.0;
 
         private static CalibrationResult Refuse(CalibrationResult result, CalibrationFailure failure, string message)
         {
