@@ -41,10 +41,11 @@ namespace KinectMocap.Cli
                 "both (walk on the spot, turn, reach for 10 s or more; no board or markers): frames paired by time, joints " +
                 "Tracked in both, B's left/right labels swapped back where it sees the performer's back, a robust fit " +
                 "(RANSAC over frames, Horn's method). Prints B's pose in A's capture space (position in metres, yaw/pitch/roll " +
-                "in degrees), the residual, the inlier share, a grade (Good, Usable, Poor) and the clock offset used (estimated " +
+                "in degrees), the residual, the inlier share, a grade (Good, Usable, Poor: how far the pose moves when refitted on " +
+                "2 s blocks of the take, not the residual, which measures the sensors' noise) and the clock offset used (estimated " +
                 "from the motion unless given, with its score), and writes both sensors to the " +
                 "rig file. Refuses, with exit code 1 and the reason, when the motion cannot determine the pose (too few " +
-                "paired frames, the performer standing still, no consistent fit).\n\n" +
+                "paired frames, the performer standing still, no consistent fit, blocks that disagree: usually a wrong clock).\n\n" +
                 "Examples:\n  kinectmocap calibrate front.kmtake side.kmtake --out rig.json\n" +
                 "  kinectmocap calibrate front.kmtake back.kmtake --clock 1520.5 --out rig.json --force")
             {
@@ -107,7 +108,10 @@ namespace KinectMocap.Cli
             context.WriteLine($"residual:  RMS {mm(result.RmsResidual)} mm, median {mm(result.MedianResidual)} mm");
             context.WriteLine($"inliers:   {(result.InlierShare * 100).ToString("0.0", inv)}% of the joint pairs, {result.FramesUsed} frames used, " +
                               $"B's labels swapped in {result.SwappedFrames}");
-            context.WriteLine($"grade:     {result.Quality}");
+            context.WriteLine($"grade:     {result.Quality}" + (result.Blocks > 0
+                ? $" (refitted on {result.Blocks} blocks of about 2 s, the farthest {deg(result.BlockDegrees)}° and {mm(result.BlockMetres)} mm " +
+                  $"from the whole take's; inlier distance {mm(result.InlierThreshold)} mm)"
+                : " (the take is too short to refit in blocks)"));
 
             var now = DateTime.UtcNow;
             var rig = new RigCalibration(idA);

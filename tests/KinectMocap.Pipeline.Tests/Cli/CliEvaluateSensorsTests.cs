@@ -143,10 +143,12 @@ namespace KinectMocap.Pipeline.Tests
         public void CalibrationRefused_IsExit1_NamingTheSensorAndTheReason()
         {
             using var dir = new TempFolder();
-            var run = CliRun.Of("evaluate", "turn", "--sensors", "2", "--pose", "0,0,5,180", "--noise-side", "2", "--noise-back", "3",
+            // A steady turn seen side-on with twice the noise: the clock estimate locks more than a second off and the
+            // blocks of the take disagree by tens of degrees (at 180° this now calibrates, ClockedCalibrationTests).
+            var run = CliRun.Of("evaluate", "turn", "--sensors", "2", "--pose", "-2.5,0,2.5,90", "--noise-side", "2", "--noise-back", "3",
                 "--plot", dir.File("r.png"));
             Assert.That(run.ExitCode, Is.EqualTo(1), run.ToString());
-            Assert.That(run.Error, Does.Contain("turn: sensor B: calibration refused (NoConsistentFit)"));
+            Assert.That(run.Error, Does.Contain("turn: sensor B: calibration refused (InconsistentFit)"));
             Assert.That(System.IO.File.Exists(dir.File("r.png")), Is.False, "no plot of a run that did not happen");
         }
 

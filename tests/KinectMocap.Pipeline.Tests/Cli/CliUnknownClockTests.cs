@@ -26,9 +26,8 @@ namespace KinectMocap.Pipeline.Tests
         }
 
         /// <summary>Takes of A at the origin and B at <see cref="Side"/> whose clock reads 0.5 s ahead and a
-        /// third of a frame out of phase. Walking is the CMU clip: marching on the spot is refused (too thin a
-        /// volume under the fitted noise model, CliCalibrateTests), and its two half-strides look alike to the
-        /// clock estimate.</summary>
+        /// third of a frame out of phase. Walking is marching on the spot (whose clock estimate used to throw: its
+        /// half-stride read as noise) and the CMU clip.</summary>
         private static void WriteTakes(TempFolder temp, string clip, out string a, out string b)
         {
             var motion = Motion(clip);
@@ -57,6 +56,7 @@ namespace KinectMocap.Pipeline.Tests
             return double.Parse(m.Groups[1].Value, CultureInfo.InvariantCulture);
         }
 
+        [TestCase("WalkInPlace")]
         [TestCase("Turn")]
         [TestCase("Hop")]
         [TestCase("cmu-131_01")]

@@ -4,9 +4,9 @@ using System;
 
 namespace KinectMocap
 {
-    /// <summary>The motion signature's correlation peak is broad on smooth motion (a slow turn), so it can sit
-    /// frames off (4 frames on a turn seen side-on with twice the noise); joint positions pin the instant far
-    /// more tightly. For each trial offset, whole frames within ±<see cref="RadiusFrames"/> and then quarter
+    /// <summary>The motion signature's correlation peak is broad on smooth motion (a slow turn), so it can sit a
+    /// frame or two off; joint positions pin the instant far more tightly. (A wider search, ±6 frames, found
+    /// spurious minima on a steady turn, where a clock error and a rotation about the performer trade off.) For each trial offset, whole frames within ±<see cref="RadiusFrames"/> and then quarter
     /// frames within a frame of the best, the frames are paired as calibration pairs them
     /// (<see cref="CalibrationPairs"/>), the pose is refitted from the given one (weighted Horn refits, the
     /// back-view labelling re-chosen per frame) and scored by the calibration's truncated cost per frame: a
@@ -15,7 +15,7 @@ namespace KinectMocap
     /// Offline; allocates; single-threaded.</summary>
     internal static class PositionAlignment
     {
-        public const double RadiusFrames = 6.0;
+        public const double RadiusFrames = 2.0;
         private const int StepsPerFrame = 4;
 
         /// <summary>The refined offset (ticks, B minus A), or the clock's own when the pose does not bring the

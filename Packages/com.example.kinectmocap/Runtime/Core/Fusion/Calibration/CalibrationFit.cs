@@ -231,6 +231,39 @@ namespace KinectMocap
             return distances[distances.Count / 2];
         }
 
+        /// <summary>The noise's share of the joint-pair distances (m): the median, over joints usable in paired frames
+        /// f and f + 2, of |r(f) − r(f + 2)| / √2 with r the residual vector of the joint (each frame in its cheaper
+        /// labelling). Sensor noise is white, so this is the median distance itself; what a wrong clock leaves
+        /// (the pose at one instant against another's) changes slowly and cancels, so a wrong clock cannot widen
+        /// τ until it fits. Two frames apart, not one, because A is interpolated between neighbouring frames.</summary>
+        public double NoiseDistance(RigidPose pose)
+        {
+            var m = Matrix4x4.CreateFromQuaternion(pose.Rotation);
+            var t = pose.Position;
+            var swaps = new bool[_pairs.Count];
+            for (int f = 0; f < _pairs.Count; f++)
+                swaps[f] = ChooseLabelling(f, m, t);
+            var distances = new List<float>();
+            for (int f = 0; f + 2 < _pairs.Count; f++)
+            {
+                int o = f * J, o2 = (f + 2) * J;
+                for (int k = 0; k < J; k++)
+                {
+                    int kb = o + (swaps[f] ? CalibrationPairs.Opposite(k) : k);
+                    int kb2 = o2 + (swaps[f + 2] ? CalibrationPairs.Opposite(k) : k);
+                    if (_pairs.ConfidenceA[o + k] == 0f || _pairs.ConfidenceB[kb] == 0f || _pairs.ConfidenceA[o2 + k] == 0f || _pairs.ConfidenceB[kb2] == 0f)
+                        continue;
+                    var r1 = Vector3.Transform(_pairs.B[kb], m) + t - _pairs.A[o + k];
+                    var r2 = Vector3.Transform(_pairs.B[kb2], m) + t - _pairs.A[o2 + k];
+                    distances.Add((r1 - r2).Length() * 0.70710678f);
+                }
+            }
+            if (distances.Count == 0)
+                return 0.0;
+            distances.Sort();
+            return distances[distances.Count / 2];
+        }
+
         /// <summary>The MSAC cost of a transform over every paired frame.</summary>
         public double Cost(RigidPose pose)
         {

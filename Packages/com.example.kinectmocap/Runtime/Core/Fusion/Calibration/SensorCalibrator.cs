@@ -107,15 +107,17 @@ namespace KinectMocap
             return null;
         }
 
-        /// <summary>The fit again with τ at twice the median joint-pair distance (about 3σ per axis), when that is
-        /// wider: a fixed τ tuned to front-on noise would drop most of a noisier view's joints and refuse, or keep
-        /// only its luckiest ones. Up to three rounds, τ in [InlierThreshold, MaxInlierThreshold]; never narrower.</summary>
+        /// <summary>The fit again with τ at twice the noise's median joint-pair distance (about 3σ per axis,
+        /// <see cref="CalibrationFit.NoiseDistance"/>: the frame-to-frame part, so a wrong clock's slowly changing
+        /// misfit does not count), when that is wider: a fixed τ tuned to front-on noise would drop most of a noisier view's joints and refuse, or keep
+        /// only its luckiest ones. Only by more than a quarter: on front-on noise τ stays the settings' 6 cm (a
+        /// nudge to 6.6 cm moved a steady turn's fit along its clock/rotation valley by 2°). Up to three rounds, τ in [InlierThreshold, MaxInlierThreshold]; never narrower.</summary>
         internal static CalibrationFit Widened(CalibrationPairs pairs, CalibrationSettings s, CalibrationFit fit, ref RigidPose pose)
         {
             for (int round = 0; round < 3; round++)
             {
-                float wanted = (float)Math.Min(s.MaxInlierThreshold, Math.Max(s.InlierThreshold, NoiseScale * fit.MedianDistance(pose)));
-                if (!(wanted > fit.Threshold * 1.05f))
+                float wanted = (float)Math.Min(s.MaxInlierThreshold, Math.Max(s.InlierThreshold, NoiseScale * fit.NoiseDistance(pose)));
+                if (!(wanted > fit.Threshold * 1.25f))
                     break;
                 fit = new CalibrationFit(pairs, s, wanted);
                 pose = fit.Refine(pose);
