@@ -143,9 +143,10 @@ namespace KinectMocap.Pipeline.Tests
         public void CalibrationRefused_IsExit1_NamingTheSensorAndTheReason()
         {
             using var dir = new TempFolder();
-            // A steady turn seen side-on with twice the noise: the clock estimate locks more than a second off and the
-            // blocks of the take disagree by tens of degrees (at 180° this now calibrates, ClockedCalibrationTests).
-            var run = CliRun.Of("evaluate", "turn", "--sensors", "2", "--pose", "-2.5,0,2.5,90", "--noise-side", "2", "--noise-back", "3",
+            // A steady turn filmed by three sensors with noise x2 side-on and x3 from behind: B's clock estimate locks
+            // about 0.6 s off and the blocks of the take disagree by 25° (with two sensors at 90° or 180° this now
+            // calibrates, ClockedCalibrationTests).
+            var run = CliRun.Of("evaluate", "turn", "--sensors", "3", "--noise-side", "2", "--noise-back", "3",
                 "--plot", dir.File("r.png"));
             Assert.That(run.ExitCode, Is.EqualTo(1), run.ToString());
             Assert.That(run.Error, Does.Contain("turn: sensor B: calibration refused (InconsistentFit)"));

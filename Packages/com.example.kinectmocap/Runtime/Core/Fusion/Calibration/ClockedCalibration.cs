@@ -13,6 +13,9 @@ namespace KinectMocap
         private const int Candidates = 4;
         private const double SamePeriod = 1.03;
         private const double FullOverlap = 0.75;
+        private const int ValleyFrames = 8;
+        private const double ValleyGain = 0.7;
+        private const double ValleyMedian = 1.01;
 
         private ClockedCalibration(CalibrationResult result, ClockModel clock, ClockEstimate? estimate)
         {
@@ -34,10 +37,16 @@ namespace KinectMocap
         public static ClockedCalibration Given(BodyRecording reference, BodyRecording other, ClockModel clock, CalibrationSettings? settings = null) =>
             new ClockedCalibration(SensorCalibrator.Calibrate(reference, other, clock, settings), clock, null);
 
-        /// <summary>With the clock unknown: <see cref="ClockEstimator.EstimateUnposed"/>, calibrate with that
-        /// clock, then up to three rounds of <see cref="ClockEstimator.Estimate"/> with the calibrated pose (what
-        /// <c>fuse --clock auto</c> computes with that pose) and calibrating again, until the clock moves by under
-        /// 0.1 ms. Throws MocapFormatException when the recordings share too little motion to estimate the clock.</summary>
+        /// <summary>With the clock unknown: calibrate at up to 4 candidate clocks of the unposed motion signature
+        /// (<see cref="ClockEstimator"/>) and 2 of the swap-free rigid scan round its best (<see cref="RigidClockScan"/>),
+        /// keep the success whose frames the fit brings closest (calibration.md, "Clocks unknown"); then up to three
+        /// rounds of <see cref="ClockEstimator.Estimate"/> with the calibrated pose (what <c>fuse --clock auto</c>
+        /// computes with that pose) and calibrating again, until the clock moves by under 0.1 ms; then, unless the
+        /// fit grades Good, the clock within ±8 frames at which the take's 2 s blocks agree best (a steady turn's
+        /// clock/rotation valley), kept when it calibrates with blocks agreeing 30% better and a median pair
+        /// distance no more than 1% worse. Throws MocapFormatException
+        /// when the recordings share too little motion to estimate the clock; a fit it cannot trust is a refused
+        /// result (InconsistentFit), never a wrong one graded Good.</summary>
         public static ClockedCalibration Estimated(BodyRecording reference, BodyRecording other, ClockEstimator? estimator = null, CalibrationSettings? settings = null)
         {
             if (reference == null)
@@ -45,7 +54,18 @@ namespace KinectMocap
             if (other == null)
                 throw new ArgumentNullException(nameof(other));
             estimator ??= new ClockEstimator();
-            var candidates = estimator.UnposedCandidates(reference, other, Candidates);
+            var candidates = new List<ClockEstimate>(estimator.UnposedCandidates(reference, other, Candidates));
+            // The signature's peaks can all miss (a steady turn seen side-on through noisy views): the rigid fit of
+            // the swap-free points, scanned round the best peak, adds its own two best instants.
+            long frame = Math.Max(1, reference.NominalRate.TicksOfFrame(1));
+            foreach (double offset in RigidClockScan.Candidates(reference, other, candidates[0].Clock.OffsetTicks, 2, settings ?? new CalibrationSettings()))
+            {
+                bool known = false;
+                foreach (var c in candidates)
+                    known |= Math.Abs(c.Clock.OffsetTicks - offset) < frame;
+                if (!known)
+                    candidates.Add(new ClockEstimate(ClockModel.FromOffset(offset), 0.0, 0.0, 0));
+            }
             var estimate = candidates[0];
             var result = SensorCalibrator.Calibrate(reference, other, estimate.Clock, settings);
             // A periodic motion correlates nearly as well a stride (or a turn) off: the candidate whose frames a
@@ -53,7 +73,6 @@ namespace KinectMocap
             // whole period off, and the best-correlated of them (the first) is kept.
             var results = new List<CalibrationResult> { result };
             int mostPaired = Fitted(result) ? result.PairedFrames : 0;
-            double bestMedian = double.PositiveInfinity;
             for (int c = 1; c < candidates.Count; c++)
             {
                 var r = SensorCalibrator.Calibrate(reference, other, candidates[c].Clock, settings);
@@ -63,16 +82,24 @@ namespace KinectMocap
             }
             // Only candidates that pair about as much of the take as the best-paired one compete: a clock that
             // pairs a few seconds of the ends can fit them closely by chance.
-            for (int c = 0; c < results.Count; c++)
-                if (Fitted(results[c]) && results[c].PairedFrames >= FullOverlap * mostPaired)
-                    bestMedian = Math.Min(bestMedian, results[c].PairMedian);
-            for (int c = 0; c < results.Count; c++)
-                if (Fitted(results[c]) && results[c].PairMedian <= SamePeriod * bestMedian && results[c].PairedFrames >= FullOverlap * mostPaired)
-                {
-                    estimate = candidates[c];
-                    result = results[c];
-                    break;
-                }
+            // Successes first: along a turn's clock/rotation valley a wrong instant can fit as closely as the right
+            // one, but its blocks disagree.
+            bool chosen = false;
+            for (int pass = 0; pass < 2 && !chosen; pass++)
+            {
+                double lowest = double.PositiveInfinity;
+                for (int c = 0; c < results.Count; c++)
+                    if ((pass == 1 ? Fitted(results[c]) : results[c].Success) && results[c].PairedFrames >= FullOverlap * mostPaired)
+                        lowest = Math.Min(lowest, results[c].PairMedian);
+                for (int c = 0; c < results.Count && !chosen; c++)
+                    if ((pass == 1 ? Fitted(results[c]) : results[c].Success) && results[c].PairMedian <= SamePeriod * lowest &&
+                        results[c].PairedFrames >= FullOverlap * mostPaired)
+                    {
+                        estimate = candidates[c];
+                        result = results[c];
+                        chosen = true;
+                    }
+            }
             // The pose and the clock each sharpen the other: a clock a frame off pairs moving joints a frame
             // apart and skews the pose; a better pose lets positions pin the clock. Two or three rounds settle.
             for (int round = 0; round < MaxRounds && Fitted(result); round++)
@@ -89,7 +116,71 @@ namespace KinectMocap
                 estimate = posed;
                 result = again;
             }
+            if (Fitted(result) && result.Quality != CalibrationQuality.Good)
+            {
+                var valley = ValleyScan(reference, other, result, estimate.Clock, settings);
+                if (valley != null)
+                {
+                    var better = SensorCalibrator.Calibrate(reference, other, valley.Value, settings);
+                    // Kept only when the blocks agree clearly better at no cost in fit: on a motion whose torso barely
+                    // moves (a squat, a wave seen from behind) the blocks hardly depend on the clock, and their noise
+                    // alone would otherwise drag the clock hundreds of milliseconds off.
+                    if (better.Success && better.PairMedian <= ValleyMedian * result.PairMedian &&
+                        (!result.Success || better.BlockDegrees < ValleyGain * result.BlockDegrees))
+                    {
+                        result = better;
+                        estimate = new ClockEstimate(valley.Value, estimate.Score, estimate.OverlapSeconds, estimate.DriftWindows);
+                    }
+                }
+            }
             return new ClockedCalibration(result, estimate.Clock, estimate);
+        }
+
+        /// <summary>The clock within ±<see cref="ValleyFrames"/> frames (whole frames, then quarter frames within one
+        /// of the best) at which the blocks of the take agree best, the pose refitted from <paramref name="fitted"/>'s
+        /// at each; null when no trial beats the clock as it is. During a steady turn a clock error and a rotation
+        /// about the performer trade off at an equal residual (the valley the posed estimate cannot leave: its
+        /// position refinement looks ±2 frames along a flat cost), but the blocks disagree by the turning speed's
+        /// changes times the clock error: the one signal that points back to the right instant.</summary>
+        private static ClockModel? ValleyScan(BodyRecording reference, BodyRecording other, CalibrationResult fitted, ClockModel clock, CalibrationSettings? settings)
+        {
+            var s = (settings ?? new CalibrationSettings()).Validated();
+            double frame = Math.Max(1, reference.NominalRate.TicksOfFrame(1));
+            float tau = (float)fitted.InlierThreshold;
+            double Blocks(double shiftFrames)
+            {
+                var trial = new ClockModel(clock.OffsetTicks + shiftFrames * frame, clock.Rate > 0 ? clock.Rate : 1.0);
+                var pairs = CalibrationPairs.Build(reference, other, trial, s.MinConfidence, s.MinJointsPerFrame);
+                if (pairs.Count < s.MinPairedFrames)
+                    return double.PositiveInfinity;
+                var fit = new CalibrationFit(pairs, s, tau);
+                var pose = fit.Refine(fitted.Transform);
+                return CalibrationConsistency.Measure(pairs, s, tau, pose, out double degrees, out _, out _) ? degrees : double.PositiveInfinity;
+            }
+            double current = double.IsNaN(fitted.BlockDegrees) ? double.PositiveInfinity : fitted.BlockDegrees;
+            double best = current, bestShift = 0;
+            for (int k = -ValleyFrames; k <= ValleyFrames; k++)
+            {
+                double b = k == 0 ? current : Blocks(k);
+                if (b < best)
+                {
+                    best = b;
+                    bestShift = k;
+                }
+            }
+            double centre = bestShift;
+            for (int q = -3; q <= 3; q++)
+            {
+                if (q == 0)
+                    continue;
+                double b = Blocks(centre + q * 0.25);
+                if (b < best)
+                {
+                    best = b;
+                    bestShift = centre + q * 0.25;
+                }
+            }
+            return bestShift == 0 ? (ClockModel?)null : new ClockModel(clock.OffsetTicks + bestShift * frame, clock.Rate > 0 ? clock.Rate : 1.0);
         }
 
 
