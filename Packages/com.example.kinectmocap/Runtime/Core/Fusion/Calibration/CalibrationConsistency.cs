@@ -11,7 +11,8 @@ namespace KinectMocap
     /// frames are cut into blocks of <see cref="BlockFrames"/> (at least <see cref="MinBlocks"/>), each block's
     /// pose refitted from the whole take's with the same inlier distance, and the largest rotation (degrees)
     /// and position (m, of B's origin) between a block's pose and the whole take's reported. Noise alone moves a
-    /// 2 s block by about 0.1–0.3° and 0.5–1.5 cm (simulator, 1.5 cm noise; calibration.md). Offline; allocates.</summary>
+    /// 2 s block by 0.17–0.74° and 0.7–4.3 cm (simulator, 1.5 cm noise), up to 1.3° and 5.5 cm with noise ×3 from
+    /// behind (calibration.md). Offline; allocates.</summary>
     internal static class CalibrationConsistency
     {
         public const int BlockFrames = 60;

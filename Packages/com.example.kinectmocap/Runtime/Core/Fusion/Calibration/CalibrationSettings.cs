@@ -53,11 +53,11 @@ namespace KinectMocap
         public float MaxAmbiguity = 0.85f;
 
         /// <summary>Refusal (InconsistentFit): a block of about 2 s of the paired frames, refitted on its own, lies more
-        /// than this many degrees from the whole take's transform: 3. Noise alone moves a block by 0.2–0.8°.</summary>
+        /// than this many degrees from the whole take's transform: 3. Noise alone moves a block by 0.2–1.3° (calibration.md).</summary>
         public float MaxBlockDegrees = 3f;
 
         /// <summary>Refusal (InconsistentFit): a block's refit moves B's origin by more than this, metres: 0.15
-        /// (noise alone: 1–3.5 cm).</summary>
+        /// (noise alone: 0.7–5.5 cm).</summary>
         public float MaxBlockMetres = 0.15f;
 
         /// <summary>Weighted refits on the inliers after RANSAC (labelling and inliers re-chosen each time).</summary>
