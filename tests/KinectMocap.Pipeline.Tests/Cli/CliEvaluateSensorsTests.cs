@@ -143,10 +143,13 @@ namespace KinectMocap.Pipeline.Tests
         public void CalibrationRefused_IsExit1_NamingTheSensorAndTheReason()
         {
             using var dir = new TempFolder();
-            var run = CliRun.Of("evaluate", "turn", "--sensors", "2", "--pose", "0,0,5,180", "--noise-side", "2", "--noise-back", "3",
+            // A steady turn filmed by three sensors with noise x2 side-on and x3 from behind: B's clock estimate locks
+            // about 0.6 s off and the blocks of the take disagree by 25° (with two sensors at 90° or 180° this now
+            // calibrates, ClockedCalibrationTests).
+            var run = CliRun.Of("evaluate", "turn", "--sensors", "3", "--noise-side", "2", "--noise-back", "3",
                 "--plot", dir.File("r.png"));
             Assert.That(run.ExitCode, Is.EqualTo(1), run.ToString());
-            Assert.That(run.Error, Does.Contain("turn: sensor B: calibration refused (NoConsistentFit)"));
+            Assert.That(run.Error, Does.Contain("turn: sensor B: calibration refused (InconsistentFit)"));
             Assert.That(System.IO.File.Exists(dir.File("r.png")), Is.False, "no plot of a run that did not happen");
         }
 
