@@ -2,7 +2,6 @@
 // next peaks) writes the same bytes as the straightforward path, and its peak memory per baked frame (glb and
 // BVH), measured in a child process.
 using System;
-using System.Diagnostics;
 using System.Globalization;
 using System.IO;
 using KinectMocap.Cli;
@@ -97,77 +96,10 @@ namespace KinectMocap.Pipeline.Tests
             string take = dir.File($"walk{seconds}.kmtake");
             CliTakes.Simulate(take, "walk", "--seconds", seconds.ToString(CultureInfo.InvariantCulture), "--seed", "3");
             string output = dir.File($"walk{seconds}.{format}");
-            var start = new ProcessStartInfo(DotnetHost())
-            {
-                RedirectStandardOutput = true,
-                RedirectStandardError = true,
-                UseShellExecute = false,
-            };
-            foreach (string a in new[] { LocateCli(), "bake", take, "--out", output })
-                start.ArgumentList.Add(a);
-            using var child = Process.Start(start)!;
-            var stdout = child.StandardOutput.ReadToEndAsync();
-            var stderr = child.StandardError.ReadToEndAsync();
-            // VmHWM only grows; the last reading before the process goes is its peak (up to the last 10 ms).
-            long peak = 0;
-            var watch = Stopwatch.StartNew();
-            while (!child.HasExited)
-            {
-                peak = Math.Max(peak, ReadHighWaterMark(child.Id));
-                if (watch.Elapsed > TimeSpan.FromMinutes(5))
-                {
-                    child.Kill();
-                    Assert.Fail($"bake of a {seconds} s take ran over 5 minutes");
-                }
-                System.Threading.Thread.Sleep(10);
-            }
-            child.WaitForExit();
-            Assert.That(child.ExitCode, Is.EqualTo(0), stdout.Result + stderr.Result);
-            Assert.That(peak, Is.GreaterThan(0), "no VmHWM read from /proc");
-            int frames = CliTakes.IntAfter(stdout.Result, format == "glb" ? "a glTF binary (" : "wrote ");
-            return (frames, peak);
-        }
-
-        /// <summary>VmHWM of a process in bytes, 0 when it is gone or /proc is not there.</summary>
-        private static long ReadHighWaterMark(int pid)
-        {
-            try
-            {
-                foreach (string line in File.ReadAllLines($"/proc/{pid}/status"))
-                    if (line.StartsWith("VmHWM:", StringComparison.Ordinal))
-                        return long.Parse(line.Substring(6).Trim().Split(' ')[0], CultureInfo.InvariantCulture) * 1024;
-            }
-            catch (IOException)
-            {
-            }
-            catch (UnauthorizedAccessException)
-            {
-            }
-            return 0;
-        }
-
-        private static string DotnetHost()
-        {
-            var host = Environment.GetEnvironmentVariable("DOTNET_HOST_PATH");
-            return !string.IsNullOrEmpty(host) && File.Exists(host) ? host : "dotnet";
-        }
-
-        /// <summary>kinectmocap.dll in .artifacts/bin, preferring the configuration these tests were built in
-        /// (the test project's ProjectReference builds it first), so it runs with its own runtimeconfig.</summary>
-        private static string LocateCli()
-        {
-            var dir = new DirectoryInfo(AppContext.BaseDirectory);
-            while (dir != null && !File.Exists(Path.Combine(dir.FullName, "KinectMocap.sln")))
-                dir = dir.Parent;
-            Assert.That(dir, Is.Not.Null, "the repository root (KinectMocap.sln) is not above " + AppContext.BaseDirectory);
-            string bin = Path.Combine(dir!.FullName, ".artifacts", "bin", "KinectMocap.Cli");
-            string configuration = new DirectoryInfo(AppContext.BaseDirectory.TrimEnd(Path.DirectorySeparatorChar)).Name;
-            string preferred = Path.Combine(bin, configuration, "kinectmocap.dll");
-            if (File.Exists(preferred))
-                return preferred;
-            var found = Directory.Exists(bin) ? Directory.GetFiles(bin, "kinectmocap.dll", SearchOption.AllDirectories) : new string[0];
-            Assert.That(found, Is.Not.Empty, "build src/KinectMocap.Cli first; not found under " + bin);
-            return found[0];
+            var run = ChildCli.Run(TimeSpan.FromMinutes(5), "bake", take, "--out", output);
+            Assert.That(run.ExitCode, Is.EqualTo(0), run.ToString());
+            int frames = CliTakes.IntAfter(run.Output, format == "glb" ? "a glTF binary (" : "wrote ");
+            return (frames, run.PeakBytes);
         }
     }
 }
