@@ -23,6 +23,9 @@ namespace KinectMocap
 
         public bool CorrectTurnAround = true;
 
+        /// <summary>A shallow copy (the retarget options and the rest are shared, not copied).</summary>
+        internal BakeSettings Copy() => (BakeSettings)MemberwiseClone();
+
         /// <summary>Put frames the sensor dropped back on the nominal grid before solving, so the
         /// clip has one key slot per nominal frame.</summary>
         public bool ResampleDroppedFrames = true;

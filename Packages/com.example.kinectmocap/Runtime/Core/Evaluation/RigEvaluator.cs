@@ -136,8 +136,13 @@ namespace KinectMocap
             var singles = new List<EvaluationResult>();
             for (int k = 0; k < _single.Length; k++)
                 singles.Add(_single[k].Evaluate(avatar, bake, live, $"sensor {Name(k)}"));
-            var fused = _reference.Evaluate(Fusion.Recording, avatar, bake, live, "fused");
-            var ideal = _reference.Evaluate(IdealRecording, avatar, bake, live, "ideal");
+            // Fusion has undone each sensor's back-view label swap in the reference space; the single-sensor
+            // turn-around correction (which assumes a person first seen faces their sensor and follows the
+            // heading from there) only has mistakes to add to a fused take.
+            var merged = bake.Copy();
+            merged.CorrectTurnAround = false;
+            var fused = _reference.Evaluate(Fusion.Recording, avatar, merged, live, "fused");
+            var ideal = _reference.Evaluate(IdealRecording, avatar, merged, live, "ideal");
             return new RigEvaluationResult(singles, fused, ideal);
         }
 

@@ -71,6 +71,11 @@ namespace KinectMocap
         /// blend of two frames hides part of their noise (<see cref="MeasuredNoise"/>).</summary>
         public BodyFrame? Recorded { get; private set; }
 
+        /// <summary>How much of a recorded frame's white-noise variance the last <see cref="TrySample"/> kept: 1 for a
+        /// frame read unchanged, (1 − u)² + u² for a blend at u between two (1/2 at the midpoint), so weighted fusion
+        /// can weigh a blended sample by what it really is.</summary>
+        public float BlendVariance { get; private set; } = 1f;
+
         /// <summary>Fills <paramref name="output"/> with the sensor's view at reference time
         /// <paramref name="referenceTicks"/> (its Timestamp set to that time) and returns true, or returns false
         /// when the sensor has no frame near enough.</summary>
@@ -79,6 +84,7 @@ namespace KinectMocap
             var frames = _recording.Frames;
             int n = frames.Count;
             Recorded = null;
+            BlendVariance = 1f;
             if (n == 0)
                 return false;
             double s = Clock.ToSensor(referenceTicks);
@@ -101,6 +107,7 @@ namespace KinectMocap
             }
             float u = (float)((s - a.Timestamp) / gap);
             Recorded = u < 0.5f ? a : b;
+            BlendVariance = (1f - u) * (1f - u) + u * u;
             if (_recording.JointSet == JointSets.KinectV2)
             {
                 // The SDK relabels a turning person at side-on; blending across that would put both hands

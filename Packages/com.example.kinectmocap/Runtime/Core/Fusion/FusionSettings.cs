@@ -24,14 +24,16 @@ namespace KinectMocap
         public float InferredWeight = 0.15f;
 
         /// <summary>Weigh each sensor's joints by the inverse of its noise as measured on this person
-        /// (<c>MeasuredNoise</c>: its limb joints' frame-to-frame jerk beyond the motion all sensors share, over
-        /// the last 0.7 s, on its recorded frames when the caller passes them, as <see cref="RecordingFusion"/>
-        /// does) once every sensor has seen them for half a second; the view and distance weights below are used
-        /// until then, and always when false. Default false: with equal white noise it comes within 1.04–1.08× of
-        /// inverse-variance fusion where the view rule is 1.1–1.35×, but with noise growing side-on and from
-        /// behind it ties the view rule or loses by up to 14%, and on the fitted Kinect v2 model it is about 2%
-        /// worse (Documentation~/fusion.md, "Against the ideal"). CLI: <c>--weights measured</c>.</summary>
-        public bool MeasureNoise;
+        /// (<c>MeasuredNoise</c>: its limb joints' frame-to-frame jerk beyond the motion the other sensors see, filed
+        /// by the view it was seen from, front to back in five bins, normalised to <see cref="ReferenceDistance"/> by
+        /// the distance rule, on its recorded frames when the caller passes them, as <see cref="RecordingFusion"/> and
+        /// the hub do), times 1 / the sample's share of a frame's noise when it is blended between two frames; the
+        /// agreement scale then follows the measured noise. Until every sensor's current view has been measured
+        /// for about half a second, the view and distance weights below. Default true: within 0.97–1.02× of
+        /// inverse-variance fusion on seven clips at 90° and 180°, equal noise and noise growing side-on and from
+        /// behind (Documentation~/fusion.md, "Against the ideal"), where the view rule alone is 1.0–1.36×.
+        /// False: the view rule always. CLI: <c>--weights measured</c> (default) or <c>view</c>.</summary>
+        public bool MeasureNoise = true;
 
         /// <summary>View weights: a sensor the person faces, one that sees them side-on, one that sees their back.
         /// Between these the weight follows the cosine of the angle between facing and the direction to the sensor.</summary>

@@ -1,31 +1,42 @@
-// A running estimate of how noisy each sensor's view of one fused person is, from how jerky its joints are
-// beyond the motion all sensors share, so weighted fusion can weigh the sensors by inverse variance.
+// A running estimate of how noisy each sensor's view of one fused person is, per view (front, side, back), from
+// how jerky its joints are beyond the motion the other sensors see too, so weighted fusion can weigh by inverse variance.
 using System;
 using System.Numerics;
 
 namespace KinectMocap
 {
     /// <summary>Per sensor and frame: the second difference d = x(t) − 2x(t−1) + x(t−2) of its Tracked limb joints
-    /// (shoulders, elbows, wrists, knees, ankles; reference space, labels as fused). For sensors k of noise n_k
-    /// watching the same motion, E|d_k|² = n_k + m with m the motion's own term, and for two sensors
-    /// E[d_i · d_j] = m (their noises are independent), so n_k = E|d_k|² − E[d_i · d_j]: the motion cancels.
+    /// (shoulders, elbows, wrists, knees, ankles; reference space, labels as fused). For sensors k and o watching
+    /// the same motion with independent noise, E[d_k · (d_k − d_o)] = E|e_k|², sensor k's own noise term (6 × its
+    /// per-axis variance summed over the axes, for white noise): the motion cancels frame by frame. Each frame's
+    /// sample (the mean over the joints both sensors tracked, against the mean of the other sensors) is filed by
+    /// the view it was taken from: the cosine between the person's facing and the direction to the sensor, in
+    /// five bins (−1, −0.5, 0, 0.5, 1; a sample is shared between the two nearest), each an exponentially weighted
+    /// mean over about <see cref="Memory"/> samples, so noise that grows side-on or from behind is followed frame
+    /// by frame as the person turns, and equal noise measures equal at every view.
     /// Measured on each sensor's recorded frames, each once (<see cref="Observe"/> skips a frame it has seen): a
     /// frame interpolated between two has a second difference of as little as 1/6 of a recorded frame's variance
     /// (at the midpoint), so a sensor read between its frames would look up to six times quieter than it is. A
-    /// frame more than 1.5 steps after the last (a drop) restarts the sensor's differences.
-    /// Per joint, |d|² and d_i · d_j are clamped at (10 cm)² so a glitch or relabelling counts as one bad frame;
-    /// frames are averaged until <see cref="WarmFrames"/>, then smoothed exponentially over about 20 frames
-    /// (0.7 s at 30 Hz). An estimate never falls below a tenth of its sensor's E|d|² (the cross term is noisy
-    /// too). A sensor that misses a frame restarts its differences. Allocation-free after construction; not
-    /// thread-safe.</summary>
+    /// frame more than 1.5 steps after the last (a drop) restarts the sensor's differences, as does a miss.
+    /// Per joint, |d|² and d_k · d_o are clamped at (25 cm)² so a glitch or relabelling counts as one bad frame.
+    /// Allocation-free after construction; not thread-safe.</summary>
     internal sealed class MeasuredNoise
     {
-        /// <summary>Frames of differences a sensor needs before its estimate is used.</summary>
+        /// <summary>Samples (shared between bins, so a bin's weight) a view bin needs before its estimate is used.</summary>
         public const int WarmFrames = 15;
 
-        private const float Smoothing = 0.05f;
-        private const float ClampSquared = 0.01f;
-        private const float Floor = 0.1f;
+        /// <summary>A bin's estimate averages over about this many of its samples (10 s at 30 Hz facing one way).</summary>
+        public const float Memory = 300f;
+
+        /// <summary>Frames of near and far joints the distance share needs before it is used.</summary>
+        public const int ShareFrames = 90;
+
+        private const int Bins = 5;
+        // (25 cm)²: far above a noisy back view's |d|² (σ 4.5 cm per axis gives 18σ² = (19 cm)² on average), far below a
+        // relabelling's jump. (10 cm)² clipped such a view's noise to a third of what it is.
+        private const float ClampSquared = 0.0625f;
+        // No estimate below (0.4 mm per axis)² × 18: a noise-free sensor weighs a lot, never infinitely.
+        private const float MinimumNoise = 3e-6f;
 
         private static readonly int[] s_joints =
         {
@@ -34,22 +45,37 @@ namespace KinectMocap
             (int)KinectV2Joint.AnkleLeft, (int)KinectV2Joint.AnkleRight,
         };
 
+        private readonly int _sensors;
         private readonly Vector3[][] _last;
         private readonly Vector3[][] _beforeLast;
         // This frame's second differences (NaN: none), per sensor and limb joint.
         private readonly Vector3[][] _d;
         private readonly bool[] _observed;
+        private readonly float[] _view;
+        // This frame's distance weight per sensor and limb joint, and its logarithm.
+        private readonly float[][] _scale;
+        private readonly float[][] _logScale;
+        // Per sensor, for the distance share: running means of the noise of the joints nearer and farther than the
+        // body's middle this frame (as at the middle's distance) and of their log distance weight against it.
+        private readonly float[] _shareWeight;
+        private readonly float[] _nearNoise;
+        private readonly float[] _farNoise;
+        private readonly float[] _nearLog;
+        private readonly float[] _farLog;
         private readonly int[] _run;
         // Each sensor's last observed frame's timestamp and the step before it (its clock's ticks).
         private readonly long[] _lastTicks;
         private readonly long[] _step;
-        private readonly float[] _jerk;
-        private readonly int[] _samples;
-        private float _shared;
-        private int _sharedSamples;
+        // Per sensor and view bin, [k * Bins + b]: the weight of the samples and their weighted mean (m²).
+        private readonly float[] _binWeight;
+        private readonly float[] _binNoise;
+        // Per sensor, all views together: the same, for Precision(sensor).
+        private readonly float[] _weight;
+        private readonly float[] _noise;
 
         public MeasuredNoise(int sensors)
         {
+            _sensors = sensors;
             _last = new Vector3[sensors][];
             _beforeLast = new Vector3[sensors][];
             _d = new Vector3[sensors][];
@@ -60,40 +86,116 @@ namespace KinectMocap
                 _d[k] = new Vector3[s_joints.Length];
             }
             _observed = new bool[sensors];
+            _view = new float[sensors];
+            _scale = new float[sensors][];
+            _logScale = new float[sensors][];
+            for (int k = 0; k < sensors; k++)
+            {
+                _scale[k] = new float[s_joints.Length];
+                _logScale[k] = new float[s_joints.Length];
+            }
+            _shareWeight = new float[sensors];
+            _nearNoise = new float[sensors];
+            _farNoise = new float[sensors];
+            _nearLog = new float[sensors];
+            _farLog = new float[sensors];
             _run = new int[sensors];
             _lastTicks = new long[sensors];
             _step = new long[sensors];
-            _jerk = new float[sensors];
-            _samples = new int[sensors];
+            _binWeight = new float[sensors * Bins];
+            _binNoise = new float[sensors * Bins];
+            _weight = new float[sensors];
+            _noise = new float[sensors];
         }
 
         public void Reset()
         {
             Array.Clear(_run, 0, _run.Length);
-            Array.Clear(_jerk, 0, _jerk.Length);
-            Array.Clear(_samples, 0, _samples.Length);
             Array.Clear(_observed, 0, _observed.Length);
-            _shared = 0f;
-            _sharedSamples = 0;
+            Array.Clear(_binWeight, 0, _binWeight.Length);
+            Array.Clear(_binNoise, 0, _binNoise.Length);
+            Array.Clear(_weight, 0, _weight.Length);
+            Array.Clear(_noise, 0, _noise.Length);
+            Array.Clear(_shareWeight, 0, _shareWeight.Length);
         }
 
-        public bool IsWarm(int sensor) => _samples[sensor] >= WarmFrames && _sharedSamples >= WarmFrames;
-
-        /// <summary>1 / the noise estimate (m⁻²): the sensor's inverse-variance weight, up to a factor all share.</summary>
-        public float Precision(int sensor)
+        /// <summary>How much of the distance rule the sensor's noise follows across the body, in [0, 1]: its joints'
+        /// noise goes as their distance weight to this power (1: σ² ∝ d⁴ as <see cref="FusionSettings.DistanceExponent"/>
+        /// says; 0: one noise for the whole body whatever the joint's depth), measured from the joints nearer and farther
+        /// than the body's middle; 1 until measured (about 3 s).</summary>
+        public float DistanceShare(int sensor)
         {
-            float jerk = _jerk[sensor];
-            return 1f / MathF.Max(MathF.Max(jerk - _shared, Floor * jerk), 1e-10f);
+            float spread = _nearLog[sensor] - _farLog[sensor];
+            if (_shareWeight[sensor] < ShareFrames || !(spread > 0.05f) || !(_nearNoise[sensor] > 0f) || !(_farNoise[sensor] > 0f))
+                return 1f;
+            float share = -MathF.Log(_nearNoise[sensor] / _farNoise[sensor]) / spread;
+            return share >= 0f ? MathF.Min(share, 1f) : 0f;
+        }
+
+        /// <summary>The body's middle distance weight: the geometric mean of its limb joints' (joint j's at
+        /// <c>scales[map[j]]</c>); 1 when none is positive.</summary>
+        public static float Middle(float[] scales, int[] map)
+        {
+            float sum = 0f;
+            int n = 0;
+            for (int q = 0; q < s_joints.Length; q++)
+            {
+                float c = scales[map[s_joints[q]]];
+                if (c > 0f)
+                {
+                    sum += MathF.Log(c);
+                    n++;
+                }
+            }
+            return n > 0 ? MathF.Exp(sum / n) : 1f;
+        }
+
+        /// <summary>Whether any view of the sensor has been measured long enough to be used.</summary>
+        public bool IsWarm(int sensor)
+        {
+            for (int b = 0; b < Bins; b++)
+                if (_binWeight[sensor * Bins + b] >= WarmFrames)
+                    return true;
+            return false;
+        }
+
+        /// <summary>1 / the noise estimate over all views (m⁻²): the sensor's inverse-variance weight, up to a factor all share.</summary>
+        public float Precision(int sensor) => 1f / MathF.Max(_noise[sensor], MinimumNoise);
+
+        /// <summary>1 / the noise estimate at view cosine <paramref name="view"/> (1: the person faces the sensor, −1: their
+        /// back), between the two nearest bins when both are measured; false (and 0) when the nearest bin is not yet
+        /// measured: noise can change a lot between views, so another view's figure is no estimate of this one's.</summary>
+        public bool TryPrecision(int sensor, float view, out float precision)
+        {
+            float p = Position(view);
+            int nearest = (int)MathF.Round(p);
+            int at = sensor * Bins;
+            precision = 0f;
+            if (_binWeight[at + nearest] < WarmFrames)
+                return false;
+            int other = p >= nearest ? Math.Min(nearest + 1, Bins - 1) : nearest - 1;
+            float t = MathF.Abs(p - nearest);
+            float noise = _binWeight[at + other] >= WarmFrames
+                ? _binNoise[at + nearest] * (1f - t) + _binNoise[at + other] * t
+                : _binNoise[at + nearest];
+            precision = 1f / MathF.Max(noise, MinimumNoise);
+            return true;
         }
 
         /// <summary>The sensor did not see the person this frame.</summary>
         public void Miss(int sensor) => _run[sensor] = 0;
 
+        /// <summary><see cref="Observe(int, long, Vector3[], JointTrackingState[], int[], float, float[])"/> from the front, unscaled.</summary>
+        public void Observe(int sensor, long ticks, Vector3[] positions, JointTrackingState[] states, int[] map) =>
+            Observe(sensor, ticks, positions, states, map, 1f, null);
+
         /// <summary>The joints of <paramref name="sensor"/>'s frame stamped <paramref name="ticks"/> (its own clock):
         /// joint j is <c>positions[map[j]]</c> (reference space) with state <c>states[map[j]]</c> (the map undoes a
-        /// back view's label swap). Call for each sensor that sees the person, then <see cref="EndFrame"/>; a
-        /// frame already observed (the same ticks again) is skipped.</summary>
-        public void Observe(int sensor, long ticks, Vector3[] positions, JointTrackingState[] states, int[] map)
+        /// back view's label swap), seen at view cosine <paramref name="view"/>; joint j's share of the noise sample
+        /// is taken times <c>scales[map[j]]</c> (null: 1), its distance weight, so noise that grows with distance is
+        /// measured as at the reference distance (multiply a precision by the same factor). Call for each sensor
+        /// that sees the person, then <see cref="EndFrame"/>; a frame already observed (the same ticks again) is skipped.</summary>
+        public void Observe(int sensor, long ticks, Vector3[] positions, JointTrackingState[] states, int[] map, float view, float[]? scales)
         {
             if (_run[sensor] > 0)
             {
@@ -109,70 +211,109 @@ namespace KinectMocap
             var beforeLast = _beforeLast[sensor];
             var d = _d[sensor];
             bool differences = _run[sensor] >= 2;
-            float sum = 0f;
             int n = 0;
             for (int q = 0; q < s_joints.Length; q++)
             {
                 int at = map[s_joints[q]];
                 var x = states[at] == JointTrackingState.Tracked ? positions[at] : new Vector3(float.NaN);
+                float c = scales == null ? 1f : scales[at];
+                _scale[sensor][q] = c > 0f ? c : 1f;
+                _logScale[sensor][q] = MathF.Log(_scale[sensor][q]);
                 d[q] = differences ? x - 2f * last[q] + beforeLast[q] : new Vector3(float.NaN);
-                float d2 = d[q].X * d[q].X + d[q].Y * d[q].Y + d[q].Z * d[q].Z;
-                // NaN (a joint not Tracked in one of the three frames) fails the comparison and is skipped.
-                if (d2 >= 0f)
-                {
-                    sum += MathF.Min(d2, ClampSquared);
+                // NaN (a joint not Tracked in one of the three frames) fails the comparison.
+                if (d[q].X * d[q].X >= 0f)
                     n++;
-                }
                 beforeLast[q] = last[q];
                 last[q] = x;
             }
             _run[sensor] = Math.Min(_run[sensor] + 1, 2);
             _observed[sensor] = n >= 4;
-            if (_observed[sensor])
-                _jerk[sensor] = Smooth(_jerk[sensor], sum / n, ref _samples[sensor]);
+            _view[sensor] = float.IsNaN(view) ? 1f : Math.Clamp(view, -1f, 1f);
         }
 
-        /// <summary>Updates the shared motion term from the pairs of sensors observed this frame.</summary>
+        /// <summary>Files each observed sensor's noise sample of this frame against the others observed with it.</summary>
         public void EndFrame()
         {
-            float sum = 0f;
-            int n = 0;
-            for (int i = 0; i < _observed.Length; i++)
+            for (int k = 0; k < _sensors; k++)
             {
-                if (!_observed[i])
+                if (!_observed[k])
                     continue;
-                for (int k = i + 1; k < _observed.Length; k++)
+                var dk = _d[k];
+                var logScale = _logScale[k];
+                // Each joint's noise is taken as at the body's middle distance weight times (its own / the middle's)
+                // to the distance share: the measured law, between one figure per body and the full distance rule.
+                float middle = 0f;
+                for (int q = 0; q < s_joints.Length; q++)
+                    middle += logScale[q];
+                middle /= s_joints.Length;
+                float pivot = MathF.Exp(middle), share = DistanceShare(k);
+                float sum = 0f, nearSum = 0f, farSum = 0f, nearLog = 0f, farLog = 0f;
+                int n = 0, near = 0, far = 0;
+                for (int o = 0; o < _sensors; o++)
                 {
-                    if (!_observed[k])
+                    if (o == k || !_observed[o])
                         continue;
-                    var di = _d[i];
-                    var dk = _d[k];
+                    var other = _d[o];
                     for (int q = 0; q < s_joints.Length; q++)
                     {
-                        float dot = di[q].X * dk[q].X + di[q].Y * dk[q].Y + di[q].Z * dk[q].Z;
-                        if (dot >= -ClampSquared)
+                        float own = dk[q].X * dk[q].X + dk[q].Y * dk[q].Y + dk[q].Z * dk[q].Z;
+                        float shared = dk[q].X * other[q].X + dk[q].Y * other[q].Y + dk[q].Z * other[q].Z;
+                        // NaN on either side (not Tracked) fails both comparisons and is skipped.
+                        if (!(own >= 0f) || !(shared * shared >= 0f))
+                            continue;
+                        float sample = (MathF.Min(own, ClampSquared) - Math.Clamp(shared, -ClampSquared, ClampSquared)) * pivot;
+                        float x = logScale[q] - middle;
+                        sum += sample * (share == 1f ? _scale[k][q] / pivot : share == 0f ? 1f : MathF.Exp(share * x));
+                        n++;
+                        if (x > 0.02f)
                         {
-                            sum += MathF.Min(dot, ClampSquared);
-                            n++;
+                            nearSum += sample;
+                            nearLog += x;
+                            near++;
                         }
-                        else if (dot < -ClampSquared)
+                        else if (x < -0.02f)
                         {
-                            sum -= ClampSquared;
-                            n++;
+                            farSum += sample;
+                            farLog += x;
+                            far++;
                         }
                     }
                 }
+                if (n >= 4)
+                    File(k, sum / n);
+                if (near > 0 && far > 0)
+                {
+                    float w = _shareWeight[k] = _shareWeight[k] * (1f - 1f / Memory) + 1f;
+                    _nearNoise[k] += (nearSum / near - _nearNoise[k]) / w;
+                    _farNoise[k] += (farSum / far - _farNoise[k]) / w;
+                    _nearLog[k] += (nearLog / near - _nearLog[k]) / w;
+                    _farLog[k] += (farLog / far - _farLog[k]) / w;
+                }
             }
             Array.Clear(_observed, 0, _observed.Length);
-            if (n >= 4)
-                _shared = Smooth(_shared, sum / n, ref _sharedSamples);
         }
 
-        private static float Smooth(float value, float sample, ref int samples)
+        private void File(int sensor, float sample)
         {
-            float next = value + (sample - value) * (samples < WarmFrames ? 1f / (samples + 1) : Smoothing);
-            samples++;
-            return next;
+            float p = Position(_view[sensor]);
+            int b0 = Math.Min((int)p, Bins - 2);
+            float t = p - b0;
+            int at = sensor * Bins + b0;
+            Update(ref _binWeight[at], ref _binNoise[at], 1f - t, sample);
+            Update(ref _binWeight[at + 1], ref _binNoise[at + 1], t, sample);
+            Update(ref _weight[sensor], ref _noise[sensor], 1f, sample);
         }
+
+        /// <summary>An exponentially weighted mean over about <see cref="Memory"/> samples of weight 1; until then the plain mean.</summary>
+        private static void Update(ref float weight, ref float mean, float w, float sample)
+        {
+            if (!(w > 0f))
+                return;
+            weight = weight * (1f - w / Memory) + w;
+            mean += (sample - mean) * (w / weight);
+        }
+
+        /// <summary>The view cosine on the bin axis: −1 → 0, 1 → Bins − 1.</summary>
+        private static float Position(float view) => (Math.Clamp(view, -1f, 1f) + 1f) * 0.5f * (Bins - 1);
     }
 }

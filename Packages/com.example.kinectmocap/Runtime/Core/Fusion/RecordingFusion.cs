@@ -27,6 +27,7 @@ namespace KinectMocap
             var frames = new BodyFrame?[n];
             var storage = new BodyFrame[n];
             var recorded = new BodyFrame?[n];
+            var blends = new float[n];
             long start = long.MaxValue, end = long.MinValue;
             for (int k = 0; k < n; k++)
             {
@@ -62,6 +63,7 @@ namespace KinectMocap
                 {
                     frames[k] = streams[k].TrySample(t, storage[k]) ? storage[k] : null;
                     recorded[k] = streams[k].Recorded;
+                    blends[k] = streams[k].BlendVariance;
                     any |= frames[k] != null;
                 }
                 if (!any)
@@ -69,7 +71,7 @@ namespace KinectMocap
                     silent++;
                     continue;
                 }
-                fusion.Fuse(frames, recorded, t, fused);
+                fusion.Fuse(frames, recorded, blends, t, fused);
                 output.Frames.Add(fused.Frame.Clone());
                 contributors.Add(fused.FrameContributors);
                 for (int b = 0; b < fused.Frame.BodyCount; b++)

@@ -67,7 +67,15 @@ namespace KinectMocap
         /// frame nearest the instant (<see cref="AlignedStream.Recorded"/>; null where none), on which
         /// <see cref="FusionSettings.MeasureNoise"/> measures the noise: frames interpolated between two recorded
         /// ones look quieter than they are. <paramref name="recorded"/> null: measured on <paramref name="frames"/>.</summary>
-        public void Fuse(IReadOnlyList<BodyFrame?> frames, IReadOnlyList<BodyFrame?>? recorded, long timestamp, FusedFrame output)
+        public void Fuse(IReadOnlyList<BodyFrame?> frames, IReadOnlyList<BodyFrame?>? recorded, long timestamp, FusedFrame output) =>
+            Fuse(frames, recorded, null, timestamp, output);
+
+        /// <summary>As <see cref="Fuse(IReadOnlyList{BodyFrame}, IReadOnlyList{BodyFrame}, long, FusedFrame)"/>, with each
+        /// sensor's <see cref="AlignedStream.BlendVariance"/> for its frame (null: all 1, frames as recorded): with
+        /// <see cref="FusionSettings.MeasureNoise"/> a sample blended between two frames, which keeps only part of
+        /// their noise, weighs that much more.</summary>
+        public void Fuse(IReadOnlyList<BodyFrame?> frames, IReadOnlyList<BodyFrame?>? recorded, IReadOnlyList<float>? blendVariances, long timestamp,
+            FusedFrame output)
         {
             if (frames == null)
                 throw new ArgumentNullException(nameof(frames));
@@ -77,6 +85,8 @@ namespace KinectMocap
                 throw new ArgumentException($"{frames.Count} frames for {_poses.Length} sensors", nameof(frames));
             if (recorded != null && recorded.Count != _poses.Length)
                 throw new ArgumentException($"{recorded.Count} recorded frames for {_poses.Length} sensors", nameof(recorded));
+            if (blendVariances != null && blendVariances.Count != _poses.Length)
+                throw new ArgumentException($"{blendVariances.Count} blend variances for {_poses.Length} sensors", nameof(blendVariances));
             output.Clear();
             var into = output.Frame;
             into.Timestamp = timestamp;
@@ -94,7 +104,7 @@ namespace KinectMocap
             if (_weighted != null)
             {
                 into.JointSet = JointSets.KinectV2;
-                _weighted.Fuse(frames, recorded, output);
+                _weighted.Fuse(frames, recorded, blendVariances, output);
                 return;
             }
             int chosen = _vote!.Vote(frames);

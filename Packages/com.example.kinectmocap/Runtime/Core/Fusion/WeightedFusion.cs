@@ -11,6 +11,9 @@ namespace KinectMocap
     internal sealed class WeightedFusion
     {
         private const int Joints = 25;
+        // With measured noise, the agreement scale² is at least this times the squared distance two candidates are
+        // expected to lie apart by their noise alone, so agreement only discounts what noise does not explain.
+        private const float MeasuredAgreement = 4f;
         private const int MaxPerSensor = BodyFrame.MaxBodies;
         private const int NoView = -1;
 
@@ -34,6 +37,8 @@ namespace KinectMocap
         private readonly bool[] _viewValid;
         private readonly float[] _viewWeight;
         private readonly float[] _viewDistance;
+        // Each view's cosine between the person's facing and the direction to its sensor (1: seen from the front).
+        private readonly float[] _viewFacing;
         // Each view's forward as labelled (before any swap), taken once per frame in Orient.
         private readonly Vector3[] _viewForward;
         private readonly bool[] _viewHasForward;
@@ -68,6 +73,11 @@ namespace KinectMocap
         private readonly float[] _sortValue;
         private readonly float[] _sortWeight;
         private readonly float[] _r2;
+        // Each candidate's member precision before its state weight (measured weights: 1 / its sample's noise).
+        private readonly float[] _p;
+        private readonly float[] _scale2;
+        // Whether this person's weights are measured precisions this frame (else the view rule's).
+        private bool _measuredWeights;
 
         // The members of the cluster being fused, in sensor order: their joints and weights, read per joint.
         private int _memberViews;
@@ -76,8 +86,16 @@ namespace KinectMocap
         private readonly float[][] _memberConfidences;
         private readonly float[] _memberWeight;
         private readonly float[] _memberDistance;
+        // Measured weights: each member's distance weight per joint, at the joint's own distance from the sensor
+        // (indexed as the view's positions): a body spans a metre in depth, over which σ² grows about 4x at 2.5 m.
+        private readonly float[][] _memberJointDistance;
+        // The same by the distance rule alone, before the measured distance share (MeasuredNoise.DistanceShare).
+        private readonly float[][] _memberJointRule;
         // Each member's position weight: measured inverse variance, or view × distance until measured.
         private readonly float[] _memberPrecision;
+        private readonly float[] _memberFacing;
+        // Each member's sample's share of a recorded frame's noise variance (AlignedStream.BlendVariance).
+        private readonly float[] _memberBlend;
         private readonly int[] _memberSensor;
         // Each member's label map: joint j is read at _memberMap[m][j] (s_same, or s_opposite for a swapped view).
         private readonly int[][] _memberMap;
@@ -88,6 +106,7 @@ namespace KinectMocap
         // held for the call only; recorded joints moved into the reference space for the noise estimate.
         private IReadOnlyList<BodyFrame?>? _frames;
         private IReadOnlyList<BodyFrame?>? _recorded;
+        private IReadOnlyList<float>? _blends;
         private readonly Vector3[][] _recordedMoved;
 
         public WeightedFusion(RigidPose[] poses, FusionSettings settings)
@@ -119,6 +138,7 @@ namespace KinectMocap
             _viewValid = new bool[views];
             _viewWeight = new float[views];
             _viewDistance = new float[views];
+            _viewFacing = new float[views];
             _viewForward = new Vector3[views];
             _viewHasForward = new bool[views];
             int maxClusters = _sensors * MaxPerSensor;
@@ -138,12 +158,23 @@ namespace KinectMocap
             _sortValue = new float[_sensors];
             _sortWeight = new float[_sensors];
             _r2 = new float[_sensors];
+            _p = new float[_sensors];
+            _scale2 = new float[_sensors];
             _memberPositions = new Vector3[_sensors][];
             _memberStates = new JointTrackingState[_sensors][];
             _memberConfidences = new float[_sensors][];
             _memberWeight = new float[_sensors];
             _memberDistance = new float[_sensors];
+            _memberJointDistance = new float[_sensors][];
+            _memberJointRule = new float[_sensors][];
+            for (int k = 0; k < _sensors; k++)
+            {
+                _memberJointDistance[k] = new float[Body.MaxJoints];
+                _memberJointRule[k] = new float[Body.MaxJoints];
+            }
             _memberPrecision = new float[_sensors];
+            _memberFacing = new float[_sensors];
+            _memberBlend = new float[_sensors];
             _memberSensor = new int[_sensors];
             _memberMap = new int[_sensors][];
             _recordedMoved = new Vector3[_sensors][];
@@ -159,11 +190,13 @@ namespace KinectMocap
 
         /// <summary><paramref name="recorded"/>: per sensor, the recorded frame nearest this instant
         /// (<see cref="AlignedStream.Recorded"/>), on which the noise is measured; null: measure on
-        /// <paramref name="frames"/>.</summary>
-        public void Fuse(IReadOnlyList<BodyFrame?> frames, IReadOnlyList<BodyFrame?>? recorded, FusedFrame output)
+        /// <paramref name="frames"/>. <paramref name="blends"/>: per sensor, its frame's <see cref="AlignedStream.BlendVariance"/>
+        /// (null: all 1).</summary>
+        public void Fuse(IReadOnlyList<BodyFrame?> frames, IReadOnlyList<BodyFrame?>? recorded, IReadOnlyList<float>? blends, FusedFrame output)
         {
             _frames = frames;
             _recorded = recorded;
+            _blends = blends;
             LoadViews(frames);
             Cluster();
             AssignTracks();
@@ -187,6 +220,7 @@ namespace KinectMocap
             }
             _frames = null;
             _recorded = null;
+            _blends = null;
         }
 
         private void LoadViews(IReadOnlyList<BodyFrame?> frames)
@@ -458,6 +492,8 @@ namespace KinectMocap
                 _memberMap[m] = swapped ? s_opposite : s_same;
                 _memberWeight[m] = _viewWeight[v];
                 _memberDistance[m] = _viewDistance[v];
+                _memberFacing[m] = _viewFacing[v];
+                _memberBlend[m] = _blends == null ? 1f : MathF.Min(1f, MathF.Max(0.5f, _blends[k]));
                 _memberSensor[m] = k;
                 track.SensorIds[k] = view.TrackingId;
                 fused.FaceDetected |= view.FaceDetected;
@@ -496,11 +532,53 @@ namespace KinectMocap
         /// weights before a sensor has watched the person for half a second).</summary>
         private void WeighMembers(FusedTrack track)
         {
-            bool measured = _s.MeasureNoise && _memberViews > 1;
-            for (int m = 0; m < _memberViews && measured; m++)
-                measured = track.Noise.IsWarm(_memberSensor[m]);
+            _measuredWeights = false;
+            if (!_s.MeasureNoise)
+            {
+                for (int m = 0; m < _memberViews; m++)
+                    _memberPrecision[m] = _memberWeight[m] * _memberDistance[m];
+                return;
+            }
             for (int m = 0; m < _memberViews; m++)
-                _memberPrecision[m] = measured ? track.Noise.Precision(_memberSensor[m]) : _memberWeight[m] * _memberDistance[m];
+                JointDistances(m, track.Noise.DistanceShare(_memberSensor[m]));
+            bool measured = _memberViews > 1;
+            for (int m = 0; m < _memberViews && measured; m++)
+                measured = track.Noise.TryPrecision(_memberSensor[m], _memberFacing[m], out _memberPrecision[m]);
+            _measuredWeights = measured;
+            // The noise is measured as at the reference distance (ObserveNoise), so the distance weight still applies;
+            // a blended sample keeps BlendVariance of its frames' noise variance: its precision is that much higher.
+            // Until measured, the view rule exactly as without MeasureNoise.
+            for (int m = 0; m < _memberViews; m++)
+                _memberPrecision[m] = measured ? _memberPrecision[m] / _memberBlend[m] : _memberWeight[m] * _memberDistance[m];
+        }
+
+        /// <summary>Member <paramref name="m"/>'s distance weight at each of its joints' own distance from its sensor, as
+        /// <see cref="FusionSettings.DistanceExponent"/> has it for the body's hips, clamped the same way; then, as its
+        /// noise is measured to follow it across the body (<paramref name="share"/>), the middle's weight times each
+        /// joint's against the middle to that power.</summary>
+        private void JointDistances(int m, float share)
+        {
+            var positions = _memberPositions[m];
+            var scales = _memberJointRule[m];
+            var sensor = _poses[_memberSensor[m]].Position;
+            float reference2 = _s.ReferenceDistance * _s.ReferenceDistance;
+            bool fourth = _s.DistanceExponent == 4f;
+            for (int j = 0; j < Joints; j++)
+            {
+                float ratio2 = reference2 / MathF.Max(Distance2(positions[j], sensor), 1e-6f);
+                float power = fourth ? ratio2 * ratio2 : MathF.Pow(ratio2, 0.5f * _s.DistanceExponent);
+                // NaN (a joint not seen, at a non-finite position) weighs 1; it is never read.
+                scales[j] = power >= 1f / 16f ? MathF.Min(4f, power) : power < 1f / 16f ? 1f / 16f : 1f;
+            }
+            var effective = _memberJointDistance[m];
+            if (share == 1f)
+            {
+                Array.Copy(scales, effective, Joints);
+                return;
+            }
+            float middle = MeasuredNoise.Middle(scales, _memberMap[m]);
+            for (int j = 0; j < Joints; j++)
+                effective[j] = share == 0f ? middle : middle * MathF.Pow(scales[j] / middle, share);
         }
 
         /// <summary>Feeds this frame's members to the track's noise estimate, each as its sensor recorded it when the
@@ -518,7 +596,7 @@ namespace KinectMocap
                 int k = _memberSensor[m];
                 if (_recorded == null)
                 {
-                    track.Noise.Observe(k, _frames![k]!.Timestamp, _memberPositions[m], _memberStates[m], _memberMap[m]);
+                    track.Noise.Observe(k, _frames![k]!.Timestamp, _memberPositions[m], _memberStates[m], _memberMap[m], _memberFacing[m], _memberJointRule[m]);
                     continue;
                 }
                 var frame = _recorded[k];
@@ -536,7 +614,7 @@ namespace KinectMocap
                         moved[j] = Vector3.Transform(positions[j], _poseMatrix[k]);
                     positions = moved;
                 }
-                track.Noise.Observe(k, frame!.Timestamp, positions, body.States, _memberMap[m]);
+                track.Noise.Observe(k, frame!.Timestamp, positions, body.States, _memberMap[m], _memberFacing[m], _memberJointRule[m]);
             }
             track.Noise.EndFrame();
         }
@@ -594,6 +672,7 @@ namespace KinectMocap
                     continue;
                 var toSensor = ReferenceSpace.HorizontalDirection(_viewHips[v], _poses[k].Position);
                 float facing = f == Vector3.Zero ? 1f : Vector3.Dot(f, toSensor);
+                _viewFacing[v] = facing;
                 // Evidence for the labels as reported (positive) or swapped (negative), each in [-1, 1]: the
                 // labelled forward against the person's, and which labelling sits nearer last frame's joints.
                 float evidence = _viewHasForward[v] ? Vector3.Dot(_viewForward[v], f) : -facing;
@@ -645,7 +724,9 @@ namespace KinectMocap
                 anyTracked |= isTracked;
                 float viewWeight = _memberWeight[m];
                 _x[n] = x;
-                _w[n] = _memberPrecision[m];
+                float precision = _measuredWeights ? _memberPrecision[m] * _memberJointDistance[m][at] : _memberPrecision[m];
+                _w[n] = precision;
+                _p[n] = precision;
                 _c[n] = MathF.Min(1f, _memberConfidences[m][at] * viewWeight);
                 _k[n] = _memberSensor[m];
                 _tracked[n] = isTracked;
@@ -702,10 +783,13 @@ namespace KinectMocap
             var confidences1 = _memberConfidences[1];
             var map0 = _memberMap[0];
             var map1 = _memberMap[1];
-            float view0 = _memberWeight[0], weight0 = _memberPrecision[0];
-            float view1 = _memberWeight[1], weight1 = _memberPrecision[1];
+            float view0 = _memberWeight[0], precision0 = _memberPrecision[0];
+            float view1 = _memberWeight[1], precision1 = _memberPrecision[1];
+            var distance0 = _memberJointDistance[0];
+            var distance1 = _memberJointDistance[1];
+            bool measured = _measuredWeights;
             uint bit0 = 1u << _memberSensor[0], bit1 = 1u << _memberSensor[1];
-            float inferred = _s.InferredWeight, gate2 = _outlierGate2, scale2 = _agreementScale2;
+            float inferred = _s.InferredWeight, gate2 = _outlierGate2, fixedScale2 = _agreementScale2;
             var positions = fused.Positions;
             var states = fused.States;
             var confidences = fused.Confidences;
@@ -749,6 +833,15 @@ namespace KinectMocap
                     continue;
                 }
                 bool t0 = state0 == JointTrackingState.Tracked, t1 = state1 == JointTrackingState.Tracked;
+                // Measured: each joint's precision at its own distance, and agreement only discounting what the two
+                // candidates' noise does not explain.
+                float weight0 = precision0, weight1 = precision1, scale2 = fixedScale2;
+                if (measured)
+                {
+                    weight0 *= distance0[at0];
+                    weight1 *= distance1[at1];
+                    scale2 = MathF.Max(scale2, MeasuredAgreement * ExpectedApart2(weight0, weight1));
+                }
                 // The state weight only matters between a Tracked and an Inferred candidate (see State weights, below).
                 float w0 = t0 || !t1 ? weight0 : weight0 * inferred;
                 float w1 = t1 || !t0 ? weight1 : weight1 * inferred;
@@ -858,6 +951,8 @@ namespace KinectMocap
                     heaviest = i;
                 float r2 = Vector3.DistanceSquared(_x[i], m);
                 _r2[i] = r2;
+                // Measured: a candidate lies about its own noise from the median of several.
+                _scale2[i] = _measuredWeights ? MathF.Max(scale2, MeasuredAgreement * ExpectedApart2(_p[i], float.PositiveInfinity)) : scale2;
                 // A candidate of weight 0 (InferredWeight 0) agreeing would leave nothing to average.
                 if (!(r2 > gate2) && _w[i] > 0f)
                     any = true;
@@ -866,7 +961,7 @@ namespace KinectMocap
             for (int i = 0; i < n; i++)
             {
                 float r2 = _r2[i];
-                float a = r2 > gate2 ? 0f : 1f / (1f + r2 / scale2);
+                float a = r2 > gate2 ? 0f : 1f / (1f + r2 / _scale2[i]);
                 _w[i] *= a;
                 _c[i] *= a;
             }
@@ -877,6 +972,11 @@ namespace KinectMocap
                 _c[heaviest] = 0.25f * keepConfidence;
             }
         }
+
+        /// <summary>The squared distance (m²) two samples of measured precisions <paramref name="p0"/> and <paramref name="p1"/>
+        /// lie apart on average: 1 / p is a sample's noise as <see cref="MeasuredNoise"/> measures it, the summed
+        /// variance of a second difference over three axes, 18σ², of which a position has 3σ².</summary>
+        private static float ExpectedApart2(float p0, float p1) => (1f / p0 + 1f / p1) / 6f;
 
         /// <summary>Three or more candidates (two are handled in <see cref="Agree"/>).</summary>
         private float WeightedMedian(int n, int axis)

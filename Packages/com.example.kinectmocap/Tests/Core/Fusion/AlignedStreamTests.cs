@@ -58,6 +58,22 @@ namespace KinectMocap.Tests
         }
 
         [Test]
+        public void BlendVariance_IsTheBlendsShareOfAFramesNoise_1ForAFrameReadAsRecorded()
+        {
+            var stream = new AlignedStream(Moving(0, 30), ClockModel.Identity);
+            var output = new BodyFrame();
+            Assert.That(stream.TrySample(3 * Frame + Frame / 2, output), Is.True);
+            Assert.That(stream.BlendVariance, Is.EqualTo(0.5f).Within(1e-4f), "the midpoint: (1/2)² + (1/2)²");
+            Assert.That(stream.TrySample(3 * Frame + Frame / 4, output), Is.True);
+            Assert.That(stream.BlendVariance, Is.EqualTo(0.625f).Within(1e-3f), "a quarter: (3/4)² + (1/4)²");
+            Assert.That(stream.TrySample(3 * Frame, output), Is.True);
+            Assert.That(stream.BlendVariance, Is.EqualTo(1f), "frame 3 as recorded");
+            Assert.That(stream.TrySample(3 * Frame + Frame / 2, output), Is.True);
+            Assert.That(stream.TrySample(40 * Frame, output), Is.False);
+            Assert.That(stream.BlendVariance, Is.EqualTo(1f), "nothing read: no blend");
+        }
+
+        [Test]
         public void ADroppedFrame_IsBridged_ALongGapAndTheOutsideAreSilent()
         {
             var stream = new AlignedStream(Moving(0, 60, 10, 20, 21, 22, 23, 24, 25, 26), ClockModel.Identity);

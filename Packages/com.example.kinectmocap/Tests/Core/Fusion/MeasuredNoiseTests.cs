@@ -1,4 +1,5 @@
-// The measured-noise weights: two sensors equally noisy, one read between its frames, must measure equal.
+// The measured-noise weights: two sensors equally noisy, one read between its frames, must measure equal; noise
+// that grows from behind is measured per view.
 using System;
 using System.Numerics;
 using NUnit.Framework;
@@ -22,7 +23,10 @@ namespace KinectMocap.Tests
 
         /// <summary>Every joint swings 20 cm at 0.5 Hz (sensor time = reference time), sampled every frame from
         /// <paramref name="phase"/> ticks, with white noise of <see cref="Sigma"/> per axis.</summary>
-        private static BodyRecording Swinging(long phase, int frames, int seed)
+        private static BodyRecording Swinging(long phase, int frames, int seed) => Swinging(phase, frames, seed, _ => Sigma);
+
+        /// <summary>As <see cref="Swinging(long, int, int)"/>, frame i with noise <paramref name="sigma"/>(i) per axis.</summary>
+        private static BodyRecording Swinging(long phase, int frames, int seed, Func<int, float> sigma)
         {
             var random = new Random(seed);
             float Noise()
@@ -39,8 +43,9 @@ namespace KinectMocap.Tests
                 body.TrackingId = 1;
                 body.IsTracked = true;
                 float x = 0.2f * MathF.Sin(MathF.PI * t / 1e7f);
+                float n = sigma(i) / Sigma;
                 for (int j = 0; j < 25; j++)
-                    body.SetJoint(j, new Vector3(x + Noise(), j * 0.05f + Noise(), 2f + Noise()), JointTrackingState.Tracked);
+                    body.SetJoint(j, new Vector3(x + n * Noise(), j * 0.05f + n * Noise(), 2f + n * Noise()), JointTrackingState.Tracked);
             }
             return recording;
         }
@@ -81,6 +86,37 @@ namespace KinectMocap.Tests
         {
             // Why the recorded frames are used: a midpoint's second difference has 1/6 of a frame's noise variance.
             Assert.That(PrecisionRatio(false, 3), Is.GreaterThan(4.0));
+        }
+
+        /// <summary>A seen from the front throughout; B from the front for 10 s, then from behind for 10 s with three
+        /// times the noise: B's view bins measure 9x the variance behind, A's equal B's front, and a view neither has
+        /// been seen from is not guessed.</summary>
+        [TestCase(3)]
+        [TestCase(8)]
+        public void NoiseGrowingFromBehind_IsMeasuredPerView(int seed)
+        {
+            const int frames = 600;
+            var a = Swinging(0, frames, seed);
+            var b = Swinging(Frame / 2, frames, seed + 1, i => i < frames / 2 ? Sigma : 3f * Sigma);
+            var noise = new MeasuredNoise(2);
+            for (int i = 0; i < frames; i++)
+            {
+                var fa = a.Frames[i].Bodies[0];
+                var fb = b.Frames[i].Bodies[0];
+                noise.Observe(0, a.Frames[i].Timestamp, fa.Positions, fa.States, s_same, 1f, null);
+                noise.Observe(1, b.Frames[i].Timestamp, fb.Positions, fb.States, s_same, i < frames / 2 ? 1f : -1f, null);
+                noise.EndFrame();
+            }
+            Assert.That(noise.TryPrecision(0, 1f, out float front0), Is.True);
+            Assert.That(noise.TryPrecision(1, 1f, out float front1), Is.True);
+            Assert.That(noise.TryPrecision(1, -1f, out float back1), Is.True);
+            TestContext.WriteLine($"seed {seed}: B front/A front precision {front1 / front0:0.000}, B front/B back {front1 / back1:0.000}");
+            Assert.That(front1 / front0, Is.InRange(0.8, 1.25), "equal noise from the front measures equal");
+            Assert.That(front1 / back1, Is.InRange(7.0, 11.5), "three times the noise from behind: nine times the variance");
+            Assert.That(noise.TryPrecision(1, 0f, out _), Is.False, "side-on was never seen");
+            Assert.That(noise.TryPrecision(0, -1f, out _), Is.False, "nor A from behind");
+            Assert.That(noise.TryPrecision(1, -0.9f, out float nearBack), Is.True, "near a measured view, that view's figure");
+            Assert.That(nearBack, Is.EqualTo(back1).Within(1e-6f));
         }
 
         [Test]
