@@ -182,6 +182,10 @@ namespace KinectMocap.Cli
             var input = RecordingInput.Read(inputPath);
             input.WarnIfDamaged(context);
             var recording = input.Recording;
+            // Weighted fusion has settled the left/right labels from every sensor's view (fusion.md): the single-sensor
+            // turn-around correction, which assumes the person first faced the sensor, could only swap them back.
+            if (input.Take != null && input.Take.Header.Properties.TryGetValue("fusion.policy", out var fusion) && fusion == "weighted")
+                settings.CorrectTurnAround = false;
             if (settings.Selection == BodySelection.TrackingId)
                 OfflineBaker.RequireBody(recording, settings.TrackingId, inputPath);
             var edits = useEdits ? LoadEdits(context, input) : null;

@@ -152,7 +152,7 @@ namespace KinectMocap.Cli
                     SideNoise = result.GetValue(sideNoise),
                     BackNoise = result.GetValue(backNoise),
                     Policy = result.GetValue(policy)!,
-                    Weights = result.GetValue(weights)!,
+                    Weights = result.GetResult(weights) is { Implicit: false } ? result.GetValue(weights) : null,
                 };
                 return Run(context, o);
             });
@@ -179,7 +179,8 @@ namespace KinectMocap.Cli
             public float SideNoise = 1f;
             public float BackNoise = 1f;
             public string Policy = "weighted";
-            public string Weights = WeightsOption.View;
+            /// <summary>--weights as given; null: not given (measured, with several sensors and weighted fusion).</summary>
+            public string? Weights;
         }
 
         public static int Run(CliContext context, Options o)
@@ -199,8 +200,8 @@ namespace KinectMocap.Cli
                 throw new CliException("--noise-side and --noise-back are factors on σ from 1 to 20", CliException.BadUsage);
             if (o.Sensors == 1 && (o.Poses.Length > 0 || o.ClockOffsets.Length > 0 || o.ClockDrifts.Length > 0))
                 throw new CliException("--pose, --clock-offset-ms and --clock-drift-ppm describe sensors after A: give --sensors 2 or more", CliException.BadUsage);
-            if (o.Weights != WeightsOption.View && (o.Sensors == 1 || o.Policy != "weighted"))
-                throw new CliException("--weights measured weighs the sensors of weighted fusion: give --sensors 2 or more (and --policy weighted)", CliException.BadUsage);
+            if (o.Weights != null && (o.Sensors == 1 || o.Policy != "weighted"))
+                throw new CliException($"--weights {o.Weights} weighs the sensors of weighted fusion: give --sensors 2 or more (and --policy weighted)", CliException.BadUsage);
             if ((o.SideNoise != 1f || o.BackNoise != 1f) && o.Sensors == 1 && !o.NoiseCentimetres.HasValue)
                 throw new CliException("--noise-side and --noise-back scale the white noise: give --noise-cm too", CliException.BadUsage);
 

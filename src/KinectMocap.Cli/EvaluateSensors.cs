@@ -59,7 +59,7 @@ namespace KinectMocap.Cli
             RigEvaluationResult result;
             try
             {
-                rig = new RigEvaluator(motion, settings, sensors, policy, WeightsOption.Settings(o.Weights));
+                rig = new RigEvaluator(motion, settings, sensors, policy, WeightsOption.Settings(o.Weights ?? WeightsOption.Measured));
                 result = rig.Evaluate(avatar, new BakeSettings { Filter = OfflineBaker.ParseFilter(o.Filter) }, o.Live);
             }
             catch (InvalidOperationException e)

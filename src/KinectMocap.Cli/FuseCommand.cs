@@ -68,20 +68,21 @@ namespace KinectMocap.Cli
             command.SetAction(result => Run(context, result.GetValue(takeA)!, result.GetValue(takeB)!,
                 result.GetValue(poseB), result.GetValue(rig),
                 result.GetValue(policy)!, result.GetValue(clock)!, result.GetValue(output)!, result.GetValue(force),
-                result.GetValue(weights)!));
+                result.GetResult(weights) is { Implicit: false } ? result.GetValue(weights) : null));
             return command;
         }
 
         public static int Run(CliContext context, string pathA, string pathB, string? poseText, string? rigPath, string policyText, string clockText, string output, bool replace,
-            string weightsText = WeightsOption.View)
+            string? weightsText = null)
         {
             var inv = CultureInfo.InvariantCulture;
             if (poseText == null && rigPath == null)
                 throw new CliException("fuse needs sensor B's pose: --rig rig.json from `kinectmocap calibrate`, or --pose-b x,y,z,yawDeg", CliException.BadUsage);
             var pose = poseText != null ? ParsePose(poseText) : PoseFromRig(rigPath!);
             var policy = policyText == "face-vote" ? FusionPolicy.FaceVote : FusionPolicy.Weighted;
-            if (policy == FusionPolicy.FaceVote && weightsText != WeightsOption.View)
-                throw new CliException("--weights measured weighs the sensors of weighted fusion; face-vote takes one sensor's frame whole", CliException.BadUsage);
+            if (policy == FusionPolicy.FaceVote && weightsText != null)
+                throw new CliException($"--weights {weightsText} weighs the sensors of weighted fusion; face-vote takes one sensor's frame whole", CliException.BadUsage);
+            weightsText ??= WeightsOption.Measured;
             TakeFiles.CheckNew(output, replace);
             var a = RecordingInput.Read(pathA);
             var b = RecordingInput.Read(pathB);
@@ -131,7 +132,8 @@ namespace KinectMocap.Cli
             p["fusion.sensor.1.clock-offset-ms"] = (clockB.OffsetTicks / 10_000.0).ToString("0.###", inv);
             p["fusion.sensor.1.clock-drift-ppm"] = clockB.DriftPpm.ToString("0.#", inv);
             p["fusion.clock"] = clockText;
-            p["fusion.weights"] = weightsText;
+            if (policy == FusionPolicy.Weighted)
+                p["fusion.weights"] = weightsText;
             long bytes = SimulateCommand.WriteTake(run.Recording, header, output, true, out _);
 
             context.WriteLine($"fused {Path.GetFileName(pathA)} + {Path.GetFileName(pathB)} ({policyText})");

@@ -13,19 +13,19 @@ namespace KinectMocap.Cli
         {
             var option = new Option<string>("--weights")
             {
-                Description = "With weighted fusion, how each sensor's joints are weighed: view (default) by the person's facing " +
-                              "(front 1, side-on 0.6, back 0.3) and distance; measured by the inverse of each sensor's noise as " +
-                              "measured on the person (its recorded frames' jerk beyond the shared motion, last 0.7 s), the view " +
-                              "rule for the first half second. Measured is nearer the ideal when the sensors are equally noisy " +
-                              "from every side; view when noise grows side-on and from behind (Documentation~/fusion.md).",
-                DefaultValueFactory = _ => View,
-                HelpName = "view|measured",
+                Description = "With weighted fusion, how each sensor's joints are weighed: measured (default) by the inverse of each " +
+                              "sensor's noise as measured on the person, per view from front to back (its recorded frames' jerk beyond " +
+                              "the motion the other sensors see, normalised for distance), the view rule until the current view has " +
+                              "been measured for about half a second; view by the person's facing (front 1, side-on 0.6, back 0.3) " +
+                              "and distance alone, as before 2026-12-18 (Documentation~/fusion.md).",
+                DefaultValueFactory = _ => Measured,
+                HelpName = "measured|view",
             };
             option.AcceptOnlyFromAmong(View, Measured);
             return option;
         }
 
         /// <summary>The fusion settings for the option's value.</summary>
-        public static FusionSettings Settings(string value) => new FusionSettings { MeasureNoise = value == Measured };
+        public static FusionSettings Settings(string value) => new FusionSettings { MeasureNoise = value != View };
     }
 }

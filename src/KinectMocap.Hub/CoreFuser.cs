@@ -17,6 +17,10 @@ namespace KinectMocap.Hub
         private readonly SensorTimeline?[] _timelines = new SensorTimeline?[SensorFusion.MaxSensors];
         private readonly Queue<(long Timestamp, long Arrival)> _pending = new Queue<(long, long)>();
         private readonly List<BodyFrame?> _frames = new List<BodyFrame?>();
+        // Per rig sensor, the kept frame its sample was read from and the sample's share of that frame's noise
+        // variance: fusion's measured-noise weights measure on the recorded frames (a blend hides part of the noise).
+        private readonly List<BodyFrame?> _recorded = new List<BodyFrame?>();
+        private readonly List<float> _blends = new List<float>();
         private readonly FusedFrame _fused = new FusedFrame(JointSets.KinectV2);
         private SensorFusion? _fusion;
         private RigCalibration? _rig;
@@ -62,8 +66,14 @@ namespace KinectMocap.Hub
                 poses[k] = rig.Find(k)?.Pose ?? RigidPose.Identity;
             _fusion = new SensorFusion(poses, _policy);
             _frames.Clear();
+            _recorded.Clear();
+            _blends.Clear();
             for (int k = 0; k < poses.Length; k++)
+            {
                 _frames.Add(null);
+                _recorded.Add(null);
+                _blends.Add(1f);
+            }
         }
 
         /// <summary>The kept frames of a sensor, or null. Under the fusion lock.</summary>
@@ -135,9 +145,12 @@ namespace KinectMocap.Hub
             for (int k = 0; k < _frames.Count; k++)
             {
                 var timeline = _timelines[k];
-                _frames[k] = timeline != null && timeline.TrySample(t) ? timeline.Storage : null;
+                bool sampled = timeline != null && timeline.TrySample(t);
+                _frames[k] = sampled ? timeline!.Storage : null;
+                _recorded[k] = sampled ? timeline!.Recorded : null;
+                _blends[k] = sampled ? timeline!.BlendVariance : 1f;
             }
-            _fusion.Fuse(_frames, t, _fused);
+            _fusion.Fuse(_frames, _recorded, _blends, t, _fused);
             var into = output.Frame;
             into.CopyFrom(_fused.Frame);
             into.SensorId = ReferenceSensor;

@@ -82,6 +82,13 @@ namespace KinectMocap.Hub
 
         public bool TrySample(long referenceTicks) => _stream.TrySample(referenceTicks, Storage);
 
+        /// <summary>The kept frame the last <see cref="TrySample"/> read or lies nearest (null when it returned false): the
+        /// measured-noise weights measure on these, not on the blended sample. Valid until the next <see cref="Add"/>.</summary>
+        public BodyFrame? Recorded => _stream.Recorded;
+
+        /// <summary>The last sample's share of a recorded frame's noise variance (<see cref="AlignedStream.BlendVariance"/>).</summary>
+        public float BlendVariance => _stream.BlendVariance;
+
         public void Clear()
         {
             foreach (var f in Recording.Frames)

@@ -37,24 +37,62 @@ namespace KinectMocap.Pipeline.Tests
             AssertFusionBetweenIdealAndBetterSensor(root);
         }
 
-        /// <summary>The targets with equal noise, met by the measured weights (the view rule is 1.12-1.22x the
-        /// ideal here: it weighs an equally noisy side view at 0.6 and a back view at 0.3). Arm circles at 180° sit
-        /// on the edge (1.056-1.100x over seeds 1-3) and the squat misses (1.10-1.16x the ideal, 0.81-0.85x the
-        /// better sensor); Documentation~/fusion.md has the table.</summary>
+        /// <summary>The targets with equal noise, met by the default weights (measured per view, each joint at
+        /// its own distance): 0.97-1.02x the ideal and 0.54-0.74x the better sensor here (2026-12-18, seeds 1 and 2).
+        /// `--weights view` is 1.12-1.37x the ideal on the same runs (it weighs an equally noisy side view at 0.6 and a
+        /// back view at 0.3). The squat at 90° is left out: its clock estimate is 10-16 ms off (calibration's), and
+        /// fusion with B's samples that far off in time is 1.04-1.11x an ideal that has the true clocks.</summary>
         [TestCase("turn", "-2.5,0,2.5,90")]
         [TestCase("turn", "0,0,5,180")]
         [TestCase("arm-circles", "-2.5,0,2.5,90")]
-        public void MeasuredWeights_EqualNoise_WithinTenPercentOfTheIdeal_AndAtMost80PercentOfTheBetterSensor(string clip, string pose)
+        [TestCase("arm-circles", "0,0,5,180")]
+        [TestCase("squat", "0,0,5,180")]
+        [TestCase("hop", "0,0,5,180")]
+        [TestCase("kick", "-2.5,0,2.5,90")]
+        [TestCase("wave", "-2.5,0,2.5,90")]
+        public void DefaultWeights_EqualNoise_WithinTenPercentOfTheIdeal_AndAtMost80PercentOfTheBetterSensor(string clip, string pose)
         {
             using var dir = new TempFolder();
             foreach (var seed in new[] { "1", "2" })
             {
-                var root = Json(CliRun.Of("evaluate", clip, "--sensors", "2", "--pose", pose, "--weights", "measured", "--seed", seed,
+                var root = Json(CliRun.Of("evaluate", clip, "--sensors", "2", "--pose", pose, "--seed", seed,
                     "--filter", "none", "--json", "--plot", dir.File("m.png")));
                 AssertFusionBetweenIdealAndBetterSensor(root);
-                Assert.That(root.GetProperty("fusedOverIdeal").GetDouble(), Is.LessThanOrEqualTo(1.1), $"seed {seed}");
+                Assert.That(root.GetProperty("fusedOverIdeal").GetDouble(), Is.LessThanOrEqualTo(1.05), $"seed {seed}");
                 Assert.That(root.GetProperty("fusedOverBetterSensor").GetDouble(), Is.LessThanOrEqualTo(0.8), $"seed {seed}");
             }
+        }
+
+        /// <summary>Noise x2 side-on and x3 (or x2) from behind: the default is 0.98-1.04x the ideal (the view rule
+        /// 1.00-1.06x); the better sensor is no longer equally noisy, so only the ideal is a target.</summary>
+        [TestCase("hop", "-2.5,0,2.5,90", "3")]
+        [TestCase("squat", "-2.5,0,2.5,90", "3")]
+        [TestCase("turn", "0,0,5,180", "2")]
+        [TestCase("arm-circles", "0,0,5,180", "2")]
+        public void DefaultWeights_ViewDependentNoise_WithinTenPercentOfTheIdeal(string clip, string pose, string back)
+        {
+            using var dir = new TempFolder();
+            foreach (var seed in new[] { "1", "2" })
+            {
+                var root = Json(CliRun.Of("evaluate", clip, "--sensors", "2", "--pose", pose, "--seed", seed, "--noise-side", "2", "--noise-back", back,
+                    "--filter", "none", "--json", "--plot", dir.File("v.png")));
+                AssertFusionBetweenIdealAndBetterSensor(root);
+                Assert.That(root.GetProperty("fusedOverIdeal").GetDouble(), Is.LessThanOrEqualTo(1.05), $"seed {seed}");
+            }
+        }
+
+        /// <summary>`--weights view` still gives the view rule: on equal noise it is the farther from the ideal.</summary>
+        [Test]
+        public void ViewWeights_AreTheViewRule_FartherFromTheIdealWithEqualNoise()
+        {
+            using var dir = new TempFolder();
+            var view = Json(CliRun.Of("evaluate", "arm-circles", "--sensors", "2", "--pose", "0,0,5,180", "--weights", "view",
+                "--filter", "none", "--json", "--plot", dir.File("w.png")));
+            var measured = Json(CliRun.Of("evaluate", "arm-circles", "--sensors", "2", "--pose", "0,0,5,180",
+                "--filter", "none", "--json", "--plot", dir.File("w.png")));
+            AssertFusionBetweenIdealAndBetterSensor(view);
+            Assert.That(view.GetProperty("fusedOverIdeal").GetDouble(), Is.GreaterThan(1.2), "the view rule weighs the back view 0.3");
+            Assert.That(measured.GetProperty("fusedOverIdeal").GetDouble(), Is.LessThan(view.GetProperty("fusedOverIdeal").GetDouble() - 0.2));
         }
 
         /// <summary>A drifting clock is simulated and reported; over 12 s the estimator fits no drift (it needs 2
@@ -72,6 +110,7 @@ namespace KinectMocap.Pipeline.Tests
             AssertFusionBetweenIdealAndBetterSensor(root);
         }
 
+        /// <summary>With the default weights the CMU walk is 0.99-1.01x the ideal here (2026-12-18).</summary>
         [Test]
         public void Cmu_At90And180Degrees_CalibratesWithClocksUnknown_AndFusionBeatsTheBetterSensor()
         {
@@ -83,6 +122,26 @@ namespace KinectMocap.Pipeline.Tests
                     "--filter", "none", "--json", "--plot", dir.File("c.png")));
                 AssertCalibrated(root, -450);
                 AssertFusionBetweenIdealAndBetterSensor(root);
+                Assert.That(root.GetProperty("fusedOverIdeal").GetDouble(), Is.LessThanOrEqualTo(1.05), pose);
+                Assert.That(root.GetProperty("fusedOverBetterSensor").GetDouble(), Is.LessThanOrEqualTo(0.8), pose);
+            }
+        }
+
+        /// <summary>The CMU walk with noise x2 side-on and x3 from behind, B at 90°: the fused take's labels are right,
+        /// and baking it with the single-sensor turn-around correction (which follows the heading from a person who
+        /// first faced the sensor) swapped them in 148 of 248 frames once the walker turned away from both sensors.</summary>
+        [Test]
+        public void Cmu_ViewDependentNoise_NoFlippedFrame_WithinTenPercentOfTheIdeal()
+        {
+            var bvh = SharedData.Require("bvh/cmu/131_01.bvh");
+            using var dir = new TempFolder();
+            foreach (var seed in new[] { "1", "2" })
+            {
+                var root = Json(CliRun.Of("evaluate", bvh, "--distance", "3", "--sensors", "2", "--pose", "-3,0,3,90", "--seed", seed,
+                    "--noise-side", "2", "--noise-back", "3", "--filter", "none", "--json", "--plot", dir.File("f.png")));
+                AssertFusionBetweenIdealAndBetterSensor(root);
+                // 0.98 and 1.03 (the view rule 0.99 and 1.08): the walker turns away from both sensors.
+                Assert.That(root.GetProperty("fusedOverIdeal").GetDouble(), Is.LessThanOrEqualTo(1.06), $"seed {seed}");
             }
         }
 

@@ -103,16 +103,19 @@ namespace KinectMocap.Pipeline.Tests
             Assert.That(take.Frames.Count, Is.InRange(120, 122));
         }
 
-        /// <summary>--weights measured reaches the fusion (the joints differ from the view rule's once the noise is
-        /// measured, half a second in), is recorded in the take, and is refused with the face vote.</summary>
+        /// <summary>Measured weights are the default and --weights view the view rule: they differ once the noise is
+        /// measured, half a second in (before that too, where B's samples are blends: measured weighs a blend by what
+        /// it keeps of the noise); each take records which; --weights is refused with the face vote.</summary>
         [Test]
-        public void MeasuredWeights_ChangeTheFusedJoints_AreRecorded_AndNeedTheWeightedPolicy()
+        public void MeasuredWeights_AreTheDefault_ChangeTheFusedJoints_AreRecorded_AndNeedTheWeightedPolicy()
         {
             using var temp = new TempFolder();
             string a = temp.File("a.kmtake"), b = temp.File("b.kmtake");
             WriteTakes(a, b, 4);
-            var view = CliRun.Of("fuse", a, b, "--pose-b", "0,0,5,180", "--clock", "500", "--out", temp.File("v.kmtake"));
-            var measured = CliRun.Of("fuse", a, b, "--pose-b", "0,0,5,180", "--clock", "500", "--weights", "measured", "--out", temp.File("m.kmtake"));
+            var view = CliRun.Of("fuse", a, b, "--pose-b", "0,0,5,180", "--clock", "500", "--weights", "view", "--out", temp.File("v.kmtake"));
+            var measured = CliRun.Of("fuse", a, b, "--pose-b", "0,0,5,180", "--clock", "500", "--out", temp.File("m.kmtake"));
+            var given = CliRun.Of("fuse", a, b, "--pose-b", "0,0,5,180", "--clock", "500", "--weights", "measured", "--out", temp.File("g.kmtake"));
+            Assert.That(given.ExitCode, Is.EqualTo(0), given.ToString());
             Assert.That(view.ExitCode, Is.EqualTo(0), view.ToString());
             Assert.That(measured.ExitCode, Is.EqualTo(0), measured.ToString());
             var v = TakeReader.ReadAll(temp.File("v.kmtake"));
@@ -121,8 +124,9 @@ namespace KinectMocap.Pipeline.Tests
             Assert.That(m.Header.Properties["fusion.weights"], Is.EqualTo("measured"));
             Assert.That(m.Frames.Count, Is.EqualTo(v.Frames.Count));
             var wrist = (int)KinectV2Joint.WristLeft;
-            Assert.That(m.Frames[5].Bodies[0].Positions[wrist], Is.EqualTo(v.Frames[5].Bodies[0].Positions[wrist]), "the view rule until measured");
             Assert.That(m.Frames[60].Bodies[0].Positions[wrist], Is.Not.EqualTo(v.Frames[60].Bodies[0].Positions[wrist]));
+            Assert.That(TakeReader.ReadAll(temp.File("g.kmtake")).Frames[60].Bodies[0].Positions[wrist], Is.EqualTo(m.Frames[60].Bodies[0].Positions[wrist]),
+                "--weights measured is the default");
 
             var vote = CliRun.Of("fuse", a, b, "--pose-b", "0,0,5,180", "--policy", "face-vote", "--weights", "measured", "--out", temp.File("f.kmtake"));
             Assert.That(vote.ExitCode, Is.EqualTo(2), vote.ToString());

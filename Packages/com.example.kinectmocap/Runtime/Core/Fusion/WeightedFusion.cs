@@ -545,11 +545,11 @@ namespace KinectMocap
             for (int m = 0; m < _memberViews && measured; m++)
                 measured = track.Noise.TryPrecision(_memberSensor[m], _memberFacing[m], out _memberPrecision[m]);
             _measuredWeights = measured;
-            // The noise is measured as at the reference distance (ObserveNoise), so the distance weight still applies;
-            // a blended sample keeps BlendVariance of its frames' noise variance: its precision is that much higher.
-            // Until measured, the view rule exactly as without MeasureNoise.
+            // Measured precisions are as at the reference distance (FuseTwo and FuseJoint apply each joint's own);
+            // until the current views are measured, the view rule. Either way a blended sample keeps BlendVariance of
+            // its frames' noise variance, so its precision is that much higher.
             for (int m = 0; m < _memberViews; m++)
-                _memberPrecision[m] = measured ? _memberPrecision[m] / _memberBlend[m] : _memberWeight[m] * _memberDistance[m];
+                _memberPrecision[m] = (measured ? _memberPrecision[m] : _memberWeight[m] * _memberDistance[m]) / _memberBlend[m];
         }
 
         /// <summary>Member <paramref name="m"/>'s distance weight at each of its joints' own distance from its sensor, as

@@ -63,7 +63,7 @@ namespace KinectMocap.Tests
         }
 
         /// <summary>The issue's second case: noise ×2 side-on and ×3 from behind (and ×2 / ×2). The default, measured
-        /// weights filed by view, is within 1.06× of the ideal (0.99–1.05× measured, 2026-12-18); the view rule
+        /// weights filed by view, is within 1.05× of the ideal (0.99–1.04× measured, 2026-12-18); the view rule
         /// (MeasureNoise false) stays within 1.1× (it is the right shape of prior here). Measured weights without the
         /// view bins were 1.13–1.20× on the turn: the noise changes with the view as the person turns, faster than
         /// the 0.7 s they averaged over.</summary>
@@ -75,7 +75,7 @@ namespace KinectMocap.Tests
         [TestCase(ProceduralClip.Squat, true, 3f)]
         [TestCase(ProceduralClip.ArmCircles, false, 2f)]
         [TestCase(ProceduralClip.Kick, false, 3f)]
-        public void ViewDependentNoise_DefaultWithinSixPercentOfTheIdeal_ViewRuleWithinTen(ProceduralClip clip, bool beside, float back)
+        public void ViewDependentNoise_DefaultWithinFivePercentOfTheIdeal_ViewRuleWithinTen(ProceduralClip clip, bool beside, float back)
         {
             foreach (int seed in new[] { 5, 17 })
             {
@@ -87,7 +87,7 @@ namespace KinectMocap.Tests
                 double better = Math.Min(scenario.SingleError(0), scenario.SingleError(1));
                 TestContext.WriteLine($"{clip} {(beside ? "90°" : "180°")} seed {seed}, noise x2 side, x{back} back: default {fused:0.000}° (x{fused / ideal:0.000} the ideal " +
                                       $"{ideal:0.000}°, x{fused / better:0.000} the better sensor), view rule {rule:0.000}° (x{rule / ideal:0.000})");
-                Assert.That(fused, Is.LessThanOrEqualTo(1.06 * ideal), $"seed {seed}");
+                Assert.That(fused, Is.LessThanOrEqualTo(1.05 * ideal), $"seed {seed}");
                 Assert.That(fused, Is.LessThan(better), $"seed {seed}");
                 Assert.That(Flips(scenario, measured.Recording), Is.EqualTo(0), $"seed {seed}");
                 if (back == 3f)
@@ -99,9 +99,9 @@ namespace KinectMocap.Tests
             }
         }
 
-        /// <summary>Equal noise, the same at every depth: the default is within 1.07× of the ideal (1.00–1.06× measured;
+        /// <summary>Equal noise, the same at every depth: the default is within 1.05× of the ideal (0.99–1.04× measured;
         /// it weighs each joint by its own distance, as far as the noise is measured to grow with it) and at most
-        /// 0.75× the better single sensor (0.56–0.70×); the view rule is 1.10–1.36× here (it weighs an equally noisy
+        /// 0.75× the better single sensor (0.54–0.69×); the view rule is 1.10–1.36× here (it weighs an equally noisy
         /// side view at 0.6 and a back view at 0.3), asserted above 1.07× so the comparison keeps its point.</summary>
         [TestCase(ProceduralClip.Turn, true)]
         [TestCase(ProceduralClip.Turn, false)]
@@ -115,20 +115,20 @@ namespace KinectMocap.Tests
         [TestCase(ProceduralClip.Kick, false)]
         [TestCase(ProceduralClip.WalkInPlace, true)]
         [TestCase(ProceduralClip.ArmCircles, false)]
-        public void Default_EqualNoise_WithinSevenPercentOfTheIdeal_AndAtMost75PercentOfTheBetterSensor(ProceduralClip clip, bool beside)
+        public void Default_EqualNoise_WithinFivePercentOfTheIdeal_AndAtMost75PercentOfTheBetterSensor(ProceduralClip clip, bool beside)
         {
             foreach (int seed in new[] { 5, 17 })
                 AssertEqualNoiseTargets(Scenario(clip, beside, seed), $"{clip} {(beside ? "90°" : "180°")} seed {seed}");
         }
 
         /// <summary>Equal noise growing with distance (σ ∝ d², the simulator's default and evaluate's): each joint
-        /// weighed at its own distance matters here, a body is a metre deep (0.99–1.06× the ideal measured; weighing
+        /// weighed at its own distance matters here, a body is a metre deep (0.98–1.03× the ideal measured; weighing
         /// the whole body at its hips' distance, the squat at 180° was 1.09–1.11×).</summary>
         [TestCase(ProceduralClip.Squat, false)]
         [TestCase(ProceduralClip.Squat, true)]
         [TestCase(ProceduralClip.Hop, true)]
         [TestCase(ProceduralClip.Turn, false)]
-        public void Default_EqualNoiseGrowingWithDistance_WithinSevenPercentOfTheIdeal_AndAtMost75PercentOfTheBetterSensor(ProceduralClip clip, bool beside)
+        public void Default_EqualNoiseGrowingWithDistance_WithinFivePercentOfTheIdeal_AndAtMost75PercentOfTheBetterSensor(ProceduralClip clip, bool beside)
         {
             foreach (int seed in new[] { 5, 17 })
                 AssertEqualNoiseTargets(Scenario(clip, beside, seed, 1f, 1f, 2f), $"{clip} {(beside ? "90°" : "180°")} seed {seed}, σ ∝ d²");
@@ -143,7 +143,7 @@ namespace KinectMocap.Tests
             double better = Math.Min(a, b);
             TestContext.WriteLine($"{what}: fused {fused:0.000}°, ideal {ideal:0.000}° " +
                                   $"(x{fused / ideal:0.000}), A {a:0.000}°, B {b:0.000}° (x{fused / better:0.000} the better), view rule x{rule / ideal:0.000}");
-            Assert.That(fused, Is.LessThanOrEqualTo(1.07 * ideal), what);
+            Assert.That(fused, Is.LessThanOrEqualTo(1.05 * ideal), what);
             Assert.That(fused, Is.LessThanOrEqualTo(0.75 * better), what);
             Assert.That(Flips(scenario, run.Recording), Is.EqualTo(0), $"{what}: the fused left hand is the truth's left hand");
             Assert.That(rule, Is.GreaterThan(1.07 * ideal), $"{what}: the view rule, for comparison");
