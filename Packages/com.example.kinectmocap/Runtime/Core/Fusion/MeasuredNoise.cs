@@ -52,16 +52,17 @@ namespace KinectMocap
         private readonly Vector3[][] _d;
         private readonly bool[] _observed;
         private readonly float[] _view;
-        // This frame's distance weight per sensor and limb joint, and its logarithm.
+        // This frame's distance weight per sensor and limb joint.
         private readonly float[][] _scale;
-        private readonly float[][] _logScale;
         // Per sensor, for the distance share: running means of the noise of the joints nearer and farther than the
-        // body's middle this frame (as at the middle's distance) and of their log distance weight against it.
+        // body's middle this frame (as at the middle's distance) and of their distance weight over the middle's;
+        // the share they give (1 until measured).
         private readonly float[] _shareWeight;
         private readonly float[] _nearNoise;
         private readonly float[] _farNoise;
-        private readonly float[] _nearLog;
-        private readonly float[] _farLog;
+        private readonly float[] _nearRatio;
+        private readonly float[] _farRatio;
+        private readonly float[] _share;
         private readonly int[] _run;
         // Each sensor's last observed frame's timestamp and the step before it (its clock's ticks).
         private readonly long[] _lastTicks;
@@ -88,17 +89,16 @@ namespace KinectMocap
             _observed = new bool[sensors];
             _view = new float[sensors];
             _scale = new float[sensors][];
-            _logScale = new float[sensors][];
             for (int k = 0; k < sensors; k++)
-            {
                 _scale[k] = new float[s_joints.Length];
-                _logScale[k] = new float[s_joints.Length];
-            }
             _shareWeight = new float[sensors];
             _nearNoise = new float[sensors];
             _farNoise = new float[sensors];
-            _nearLog = new float[sensors];
-            _farLog = new float[sensors];
+            _nearRatio = new float[sensors];
+            _farRatio = new float[sensors];
+            _share = new float[sensors];
+            for (int k = 0; k < sensors; k++)
+                _share[k] = 1f;
             _run = new int[sensors];
             _lastTicks = new long[sensors];
             _step = new long[sensors];
@@ -117,37 +117,28 @@ namespace KinectMocap
             Array.Clear(_weight, 0, _weight.Length);
             Array.Clear(_noise, 0, _noise.Length);
             Array.Clear(_shareWeight, 0, _shareWeight.Length);
+            for (int k = 0; k < _sensors; k++)
+                _share[k] = 1f;
         }
 
-        /// <summary>How much of the distance rule the sensor's noise follows across the body, in [0, 1]: its joints'
-        /// noise goes as their distance weight to this power (1: σ² ∝ d⁴ as <see cref="FusionSettings.DistanceExponent"/>
-        /// says; 0: one noise for the whole body whatever the joint's depth), measured from the joints nearer and farther
-        /// than the body's middle; 1 until measured (about 3 s).</summary>
-        public float DistanceShare(int sensor)
-        {
-            float spread = _nearLog[sensor] - _farLog[sensor];
-            if (_shareWeight[sensor] < ShareFrames || !(spread > 0.05f) || !(_nearNoise[sensor] > 0f) || !(_farNoise[sensor] > 0f))
-                return 1f;
-            float share = -MathF.Log(_nearNoise[sensor] / _farNoise[sensor]) / spread;
-            return share >= 0f ? MathF.Min(share, 1f) : 0f;
-        }
+        /// <summary>How much of the distance rule the sensor's noise follows across the body, in [0, 1]: a joint's weight
+        /// is (1 − share) × the body's middle distance weight + share × its own (1: σ² ∝ d⁴ as
+        /// <see cref="FusionSettings.DistanceExponent"/> says; 0: one noise for the whole body whatever the joint's
+        /// depth). Measured from the joints nearer and farther than the middle, as the exponent of their noise ratio
+        /// against their distance weights' ratio; 1 until measured (<see cref="ShareFrames"/>).</summary>
+        public float DistanceShare(int sensor) => _share[sensor];
 
-        /// <summary>The body's middle distance weight: the geometric mean of its limb joints' (joint j's at
-        /// <c>scales[map[j]]</c>); 1 when none is positive.</summary>
+        /// <summary>The body's middle distance weight: the mean of its limb joints' (joint j's at <c>scales[map[j]]</c>;
+        /// one not positive counts as 1), as <see cref="EndFrame"/> takes it.</summary>
         public static float Middle(float[] scales, int[] map)
         {
             float sum = 0f;
-            int n = 0;
             for (int q = 0; q < s_joints.Length; q++)
             {
                 float c = scales[map[s_joints[q]]];
-                if (c > 0f)
-                {
-                    sum += MathF.Log(c);
-                    n++;
-                }
+                sum += c > 0f ? c : 1f;
             }
-            return n > 0 ? MathF.Exp(sum / n) : 1f;
+            return sum / s_joints.Length;
         }
 
         /// <summary>Whether any view of the sensor has been measured long enough to be used.</summary>
@@ -218,7 +209,6 @@ namespace KinectMocap
                 var x = states[at] == JointTrackingState.Tracked ? positions[at] : new Vector3(float.NaN);
                 float c = scales == null ? 1f : scales[at];
                 _scale[sensor][q] = c > 0f ? c : 1f;
-                _logScale[sensor][q] = MathF.Log(_scale[sensor][q]);
                 d[q] = differences ? x - 2f * last[q] + beforeLast[q] : new Vector3(float.NaN);
                 // NaN (a joint not Tracked in one of the three frames) fails the comparison.
                 if (d[q].X * d[q].X >= 0f)
@@ -239,15 +229,15 @@ namespace KinectMocap
                 if (!_observed[k])
                     continue;
                 var dk = _d[k];
-                var logScale = _logScale[k];
-                // Each joint's noise is taken as at the body's middle distance weight times (its own / the middle's)
-                // to the distance share: the measured law, between one figure per body and the full distance rule.
-                float middle = 0f;
+                var scale = _scale[k];
+                // Each joint's noise is taken as at its weight (1 − share) × the middle's + share × its own: the
+                // measured law, between one figure per body and the full distance rule.
+                float pivot = 0f;
                 for (int q = 0; q < s_joints.Length; q++)
-                    middle += logScale[q];
-                middle /= s_joints.Length;
-                float pivot = MathF.Exp(middle), share = DistanceShare(k);
-                float sum = 0f, nearSum = 0f, farSum = 0f, nearLog = 0f, farLog = 0f;
+                    pivot += scale[q];
+                pivot /= s_joints.Length;
+                float share = _share[k];
+                float sum = 0f, nearSum = 0f, farSum = 0f, nearRatio = 0f, farRatio = 0f;
                 int n = 0, near = 0, far = 0;
                 for (int o = 0; o < _sensors; o++)
                 {
@@ -261,20 +251,20 @@ namespace KinectMocap
                         // NaN on either side (not Tracked) fails both comparisons and is skipped.
                         if (!(own >= 0f) || !(shared * shared >= 0f))
                             continue;
-                        float sample = (MathF.Min(own, ClampSquared) - Math.Clamp(shared, -ClampSquared, ClampSquared)) * pivot;
-                        float x = logScale[q] - middle;
-                        sum += sample * (share == 1f ? _scale[k][q] / pivot : share == 0f ? 1f : MathF.Exp(share * x));
+                        float raw = MathF.Min(own, ClampSquared) - Math.Clamp(shared, -ClampSquared, ClampSquared);
+                        float ratio = scale[q] / pivot;
+                        sum += raw * ((1f - share) * pivot + share * scale[q]);
                         n++;
-                        if (x > 0.02f)
+                        if (ratio > 1.02f)
                         {
-                            nearSum += sample;
-                            nearLog += x;
+                            nearSum += raw * pivot;
+                            nearRatio += ratio;
                             near++;
                         }
-                        else if (x < -0.02f)
+                        else if (ratio < 0.98f)
                         {
-                            farSum += sample;
-                            farLog += x;
+                            farSum += raw * pivot;
+                            farRatio += ratio;
                             far++;
                         }
                     }
@@ -282,15 +272,26 @@ namespace KinectMocap
                 if (n >= 4)
                     File(k, sum / n);
                 if (near > 0 && far > 0)
-                {
-                    float w = _shareWeight[k] = _shareWeight[k] * (1f - 1f / Memory) + 1f;
-                    _nearNoise[k] += (nearSum / near - _nearNoise[k]) / w;
-                    _farNoise[k] += (farSum / far - _farNoise[k]) / w;
-                    _nearLog[k] += (nearLog / near - _nearLog[k]) / w;
-                    _farLog[k] += (farLog / far - _farLog[k]) / w;
-                }
+                    UpdateShare(k, nearSum / near, farSum / far, nearRatio / near, farRatio / far);
             }
             Array.Clear(_observed, 0, _observed.Length);
+        }
+
+        /// <summary>Under noise ∝ weight^−share, noise near / noise far = (weight near / weight far)^−share.</summary>
+        private void UpdateShare(int k, float nearNoise, float farNoise, float nearRatio, float farRatio)
+        {
+            float w = _shareWeight[k] = _shareWeight[k] * (1f - 1f / Memory) + 1f;
+            _nearNoise[k] += (nearNoise - _nearNoise[k]) / w;
+            _farNoise[k] += (farNoise - _farNoise[k]) / w;
+            _nearRatio[k] += (nearRatio - _nearRatio[k]) / w;
+            _farRatio[k] += (farRatio - _farRatio[k]) / w;
+            if (_shareWeight[k] < ShareFrames || !(_nearNoise[k] > 0f) || !(_farNoise[k] > 0f))
+                return;
+            float spread = MathF.Log(_nearRatio[k] / _farRatio[k]);
+            if (!(spread > 0.05f))
+                return;
+            float share = -MathF.Log(_nearNoise[k] / _farNoise[k]) / spread;
+            _share[k] = share >= 0f ? MathF.Min(share, 1f) : 0f;
         }
 
         private void File(int sensor, float sample)

@@ -553,9 +553,9 @@ namespace KinectMocap
         }
 
         /// <summary>Member <paramref name="m"/>'s distance weight at each of its joints' own distance from its sensor, as
-        /// <see cref="FusionSettings.DistanceExponent"/> has it for the body's hips, clamped the same way; then, as its
-        /// noise is measured to follow it across the body (<paramref name="share"/>), the middle's weight times each
-        /// joint's against the middle to that power.</summary>
+        /// <see cref="FusionSettings.DistanceExponent"/> has it for the body's hips, clamped the same way; then, as far as
+        /// its noise is measured to follow it across the body (<paramref name="share"/>), between the body's middle
+        /// weight (share 0) and the joint's own (share 1).</summary>
         private void JointDistances(int m, float share)
         {
             var positions = _memberPositions[m];
@@ -576,9 +576,9 @@ namespace KinectMocap
                 Array.Copy(scales, effective, Joints);
                 return;
             }
-            float middle = MeasuredNoise.Middle(scales, _memberMap[m]);
+            float middle = (1f - share) * MeasuredNoise.Middle(scales, _memberMap[m]);
             for (int j = 0; j < Joints; j++)
-                effective[j] = share == 0f ? middle : middle * MathF.Pow(scales[j] / middle, share);
+                effective[j] = middle + share * scales[j];
         }
 
         /// <summary>Feeds this frame's members to the track's noise estimate, each as its sensor recorded it when the
