@@ -25,13 +25,15 @@ namespace KinectMocap
 
         /// <summary>Weigh each sensor's joints by the inverse of its noise as measured on this person
         /// (<c>MeasuredNoise</c>: its limb joints' frame-to-frame jerk beyond the motion the other sensors see, filed
-        /// by the view it was seen from, front to back in five bins, normalised to <see cref="ReferenceDistance"/> by
-        /// the distance rule, on its recorded frames when the caller passes them, as <see cref="RecordingFusion"/> and
-        /// the hub do), times 1 / the sample's share of a frame's noise when it is blended between two frames; the
-        /// agreement scale then follows the measured noise. Until every sensor's current view has been measured
-        /// for about half a second, the view and distance weights below. Default true: within 0.97–1.02× of
-        /// inverse-variance fusion on seven clips at 90° and 180°, equal noise and noise growing side-on and from
-        /// behind (Documentation~/fusion.md, "Against the ideal"), where the view rule alone is 1.0–1.36×.
+        /// by the view it was seen from, front to back in five bins, each joint at its own distance as far as the
+        /// noise is measured to grow with it, on its recorded frames when the caller passes them, as
+        /// <see cref="RecordingFusion"/> and the hub do); with measured weights the agreement scale follows the noise.
+        /// Until every sensor's current view has been measured for about half a second, the view and distance
+        /// weights below. In both, a sample blended between two frames weighs 1 / its share of a frame's noise more
+        /// (<see cref="AlignedStream.BlendVariance"/>). Default true: 0.98–1.04× inverse-variance fusion on seven clips at 90° and 180° with known poses
+        /// and clocks, equal noise and noise growing side-on and from behind, and 0.97–1.03× in
+        /// <c>evaluate --sensors 2</c> where the clock estimate is within 10 ms (Documentation~/fusion.md, "Against
+        /// the ideal"); the view rule alone is 1.0–1.37×.
         /// False: the view rule always. CLI: <c>--weights measured</c> (default) or <c>view</c>.</summary>
         public bool MeasureNoise = true;
 
