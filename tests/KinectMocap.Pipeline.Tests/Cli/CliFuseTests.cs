@@ -6,6 +6,8 @@ using System.Globalization;
 using System.IO;
 using System.Numerics;
 using System.Text.RegularExpressions;
+using KinectMocap.Cli;
+using KinectMocap.Tests;
 using NUnit.Framework;
 
 namespace KinectMocap.Pipeline.Tests
@@ -131,6 +133,47 @@ namespace KinectMocap.Pipeline.Tests
             var vote = CliRun.Of("fuse", a, b, "--pose-b", "0,0,5,180", "--policy", "face-vote", "--weights", "measured", "--out", temp.File("f.kmtake"));
             Assert.That(vote.ExitCode, Is.EqualTo(2), vote.ToString());
             Assert.That(vote.Error, Does.Contain("--weights measured"));
+        }
+
+        /// <summary>evaluate's CMU walk with B at 90° and noise x2 side-on, x3 from behind (seed 1): the fused take's
+        /// labels are right, and `bake` keeps them for a take marked as weighted fusion's; the same frames in a take
+        /// without the mark get the single-sensor turn-around correction, which follows the heading from a person who
+        /// first faced the sensor and swaps them once the walker has turned away from both sensors.</summary>
+        [Test]
+        public void AWeightedFusedTake_IsBakedWithoutTheTurnAroundCorrection()
+        {
+            var document = BvhReader.Read(SharedData.Require("bvh/cmu/131_01.bvh"));
+            document.UnitScale = AvatarLoader.GuessUnitScale(document, out _);
+            var motion = new BvhMotion(document, null, startAtOrigin: true, name: "131_01");
+            var noise = EvaluateCommand.SensorSettings(1.5f, 3f);
+            noise.SideNoiseScale = 2f;
+            noise.BackNoiseScale = 3f;
+            var b = new SimulatedSensor(1, new RigidPose(new Vector3(-3f, 0f, 3f), Quaternion.CreateFromAxisAngle(Vector3.UnitY, MathF.PI / 2)), 2)
+            {
+                Settings = EvaluateCommand.SensorSettings(1.5f, 3f),
+                ClockOffsetTicks = 5_000_000,
+                PhaseTicks = FrameRate.Kinect30.TicksOfFrame(1) / 2,
+            };
+            b.Settings.SideNoiseScale = 2f;
+            b.Settings.BackNoiseScale = 3f;
+            var rig = new RigEvaluator(motion, new EvaluationSettings { Sensor = noise, Distance = 3f, Seed = 1 }, new[] { b });
+            var fusedFrames = rig.Fusion.Recording;
+            using var temp = new TempFolder();
+            var marked = Take.FromRecording(fusedFrames);
+            marked.Header.Properties["fusion.policy"] = "weighted";
+            marked.Write(temp.File("fused.kmtake"));
+            Take.FromRecording(fusedFrames).Write(temp.File("plain.kmtake"));
+            foreach (var name in new[] { "fused", "plain" })
+            {
+                var bake = CliRun.Of("bake", temp.File(name + ".kmtake"), "--avatar", "mannequin", "--filter", "none", "--out", temp.File(name + ".bvh"));
+                Assert.That(bake.ExitCode, Is.EqualTo(0), bake.ToString());
+            }
+            var expected = RecordingResampler.Resample(fusedFrames);
+            double kept = LimbDirections.WorstDegrees(BvhReader.Read(temp.File("fused.bvh")), expected, expected.Frames.Count * 4, out var where);
+            double swapped = LimbDirections.WorstDegrees(BvhReader.Read(temp.File("plain.bvh")), expected, expected.Frames.Count * 4, out _);
+            TestContext.WriteLine($"worst limb direction against the fused joints: marked take {kept:0.0}° ({where}), unmarked {swapped:0.0}°");
+            Assert.That(kept, Is.LessThan(30.0), "the fused labels kept, at " + where);
+            Assert.That(swapped, Is.GreaterThan(90.0), "the turn-around correction swaps them in an unmarked take");
         }
 
         [TestCase("--policy", "best")]
