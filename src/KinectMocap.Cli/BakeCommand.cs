@@ -183,6 +183,11 @@ namespace KinectMocap.Cli
             // formats are read as frames, which the solve lets go once it has picked the bodies.
             var input = RecordingInput.Read(inputPath, packTake: true);
             input.WarnIfDamaged(context);
+            // Weighted fusion has settled the left/right labels from every sensor's view (fusion.md): the single-sensor
+            // turn-around correction, which assumes the person first faced the sensor, could only swap them back.
+            var header = input.Take?.Header ?? input.Packed?.Header;
+            if (header != null && header.Properties.TryGetValue("fusion.policy", out var fusion) && fusion == "weighted")
+                settings.CorrectTurnAround = false;
             if (settings.Selection == BodySelection.TrackingId)
                 OfflineBaker.RequireBody(input, settings.TrackingId, inputPath);
             var edits = useEdits ? LoadEdits(context, input) : null;
