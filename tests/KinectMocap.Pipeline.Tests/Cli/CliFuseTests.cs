@@ -137,8 +137,9 @@ namespace KinectMocap.Pipeline.Tests
 
         /// <summary>evaluate's CMU walk with B at 90° and noise x2 side-on, x3 from behind (seed 1): the fused take's
         /// labels are right, and `bake` keeps them for a take marked as weighted fusion's; the same frames in a take
-        /// without the mark get the single-sensor turn-around correction, which follows the heading from a person who
-        /// first faced the sensor and swaps them once the walker has turned away from both sensors.</summary>
+        /// without the mark get the single-sensor turn-around correction. Which frames that swaps depends on the noise and
+        /// the calibration, so halfway through the performer is turned about at once (labels kept), the jump the
+        /// correction always answers with a swap.</summary>
         [Test]
         public void AWeightedFusedTake_IsBakedWithoutTheTurnAroundCorrection()
         {
@@ -158,6 +159,7 @@ namespace KinectMocap.Pipeline.Tests
             b.Settings.BackNoiseScale = 3f;
             var rig = new RigEvaluator(motion, new EvaluationSettings { Sensor = noise, Distance = 3f, Seed = 1 }, new[] { b });
             var fusedFrames = rig.Fusion.Recording;
+            TurnAboutOnTheSpot(fusedFrames, fusedFrames.Frames.Count / 2);
             using var temp = new TempFolder();
             var marked = Take.FromRecording(fusedFrames);
             marked.Header.Properties["fusion.policy"] = "weighted";
@@ -174,6 +176,24 @@ namespace KinectMocap.Pipeline.Tests
             TestContext.WriteLine($"worst limb direction against the fused joints: marked take {kept:0.0}° ({where}), unmarked {swapped:0.0}°");
             Assert.That(kept, Is.LessThan(30.0), "the fused labels kept, at " + where);
             Assert.That(swapped, Is.GreaterThan(90.0), "the turn-around correction swaps them in an unmarked take");
+        }
+
+        /// <summary>From frame <paramref name="from"/> on, every body is turned half round about the vertical
+        /// through its SpineBase, labels kept: the heading jumps by 180° at once, which a single Kinect v2 reports only
+        /// when it swaps the labels, so the turn-around correction swaps them (wrongly here, as it would in a
+        /// correctly labelled fused take), and the bake of a take that says it was fused must not.</summary>
+        private static void TurnAboutOnTheSpot(BodyRecording recording, int from)
+        {
+            for (int f = from; f < recording.Frames.Count; f++)
+                foreach (var body in recording.Frames[f].Bodies)
+                {
+                    var centre = body.Positions[(int)KinectV2Joint.SpineBase];
+                    for (int j = 0; j < body.Positions.Length; j++)
+                    {
+                        var p = body.Positions[j];
+                        body.Positions[j] = new Vector3(2 * centre.X - p.X, p.Y, 2 * centre.Z - p.Z);
+                    }
+                }
         }
 
         [TestCase("--policy", "best")]
