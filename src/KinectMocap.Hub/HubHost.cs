@@ -44,7 +44,8 @@ namespace KinectMocap.Hub
             var h2cEndpoint = options.H2cUrl != null ? HubOptions.Endpoint(options.H2cUrl) : null;
             // The VMC avatar is loaded first, so a bad --vmc-avatar refuses the hub before any take is opened.
             var vmcOut = HubVmcOut.Create(options);
-            var recorder = options.RecordDirectory != null ? new HubRecorder(options.RecordDirectory) : null;
+            string? fusionPolicy = fuser == null && options.RigPath != null ? (options.Policy == FusionPolicy.Weighted ? "weighted" : "face-vote") : null;
+            var recorder = options.RecordDirectory != null ? new HubRecorder(options.RecordDirectory, fusionPolicy) : null;
             var hub = new FrameHub(options, fuser ?? DefaultFuser(options), recorder, new HubClock(), vmcOut);
 
             var builder = WebApplication.CreateBuilder(new WebApplicationOptions { Args = Array.Empty<string>() });

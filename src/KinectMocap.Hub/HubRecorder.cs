@@ -21,13 +21,20 @@ namespace KinectMocap.Hub
         private readonly Dictionary<string, TakeWriter> _writers = new Dictionary<string, TakeWriter>(StringComparer.Ordinal);
         private readonly Thread _thread;
         private readonly string _prefix;
+        private readonly string? _fusionPolicy;
+        private readonly string _fusedFile;
         private long _lost;
 
-        public HubRecorder(string directory)
+        /// <param name="fusionPolicy">"weighted" or "face-vote" when the fused stream is fused from a rig, written
+        /// into the fused take's header as `fusion.policy` (as `kinectmocap fuse` does), so `bake` knows that
+        /// weighted fusion has settled the left/right labels; null when the fused stream is one sensor's passed through.</param>
+        public HubRecorder(string directory, string? fusionPolicy = null)
         {
+            _fusionPolicy = fusionPolicy;
             Directory = Path.GetFullPath(directory);
             System.IO.Directory.CreateDirectory(Directory);
             _prefix = DateTime.UtcNow.ToString("yyyyMMdd-HHmmss", CultureInfo.InvariantCulture);
+            _fusedFile = _prefix + "-fused.kmtake";
             _thread = new Thread(Write) { IsBackground = true, Name = "kinectmocap-hub recorder" };
             _thread.Start();
         }
@@ -54,7 +61,8 @@ namespace KinectMocap.Hub
             Enqueue($"{_prefix}-raw-{sensor.Name}-{sensor.Hello.Session:x16}.kmtake", frame, sensor.Hello.NominalRate, sensor.Name);
 
         public void Fused(BodyFrame frame) =>
-            Enqueue($"{_prefix}-fused.kmtake", frame, null, "fused");
+            Enqueue(_fusedFile, frame, null, "fused");
+
 
         private void Enqueue(string file, BodyFrame frame, Network.Protocol.FrameRateValue? rate, string source)
         {
@@ -102,6 +110,8 @@ namespace KinectMocap.Hub
                 header.Sensors.Add(new TakeSensor(entry.Frame.SensorId, System.Numerics.Vector3.Zero, System.Numerics.Quaternion.Identity));
                 header.Properties["source"] = "kinectmocap-hub";
                 header.Properties["sensor"] = entry.Source;
+                if (entry.File == _fusedFile && _fusionPolicy != null)
+                    header.Properties["fusion.policy"] = _fusionPolicy;
                 writer = new TakeWriter(Path.Combine(Directory, entry.File), header);
                 _writers.Add(entry.File, writer);
                 return writer;
