@@ -22,7 +22,7 @@ namespace KinectMocap
         {
             if (!settings.Retarget.Grounding || poses.Count == 0)
                 return;
-            Reground(poses, input, solver, takeTimes, edits);
+            Reground(poses, input, solver, takeTimes, edits, settings.Filter != BodyFilterPreset.None);
             if (settings.FootLock)
             {
                 var each = poses.ToPoses();
@@ -53,7 +53,7 @@ namespace KinectMocap
             return lowest;
         }
 
-        private static void Reground(PoseStore poses, Func<int, BodyFrame> input, RetargetSolver solver, long[]? takeTimes, EditList? edits)
+        private static void Reground(PoseStore poses, Func<int, BodyFrame> input, RetargetSolver solver, long[]? takeTimes, EditList? edits, bool smooth)
         {
             var standLowest = new[] { float.MaxValue, float.MaxValue, float.MaxValue, float.MaxValue };
             float scale = solver.LegScale;
@@ -62,32 +62,86 @@ namespace KinectMocap
             var hipsParentRest = hipsParent >= 0 ? sk.RestWorldRotation(hipsParent) : Quaternion.Identity;
             var mirrored = new Body();
             var pose = new HumanoidPose();
-            for (int i = 0; i < poses.Count; i++)
+            // First, per frame, how far the grounded hips are from where the pelvis alone would put them (NaN
+            // where no tracked performer says), smoothed over time: per frame the grounding follows the lowest
+            // ankle or foot joint, whose leftover noise would otherwise move the whole body. 20 bytes a frame,
+            // and the smoother's scratch while it runs. An unfiltered bake is left exactly as measured.
+            int n = poses.Count;
+            var offset = new float[n];
+            var pelvis = new float[n];
+            var footBelowHips = new float[n];
+            var seconds = new double[n];
+            for (int i = 0; i < n; i++)
+            {
+                offset[i] = float.NaN;
+                pelvis[i] = float.NaN;
+                poses.Get(i, pose);
+                var frame = input(i);
+                seconds[i] = (double)frame.Timestamp / BodyFrame.TicksPerSecond;
+                float lowest = FootHeight(pose, solver);
+                if (lowest == float.MaxValue || !pose.IsValid || frame.BodyCount == 0)
+                    continue;
+                var body = frame.Bodies[0];
+                if (solver.Options.Mirror)
+                {
+                    // The solver measured the mirrored body: the same heights, the sides swapped.
+                    mirrored.CopyFrom(body);
+                    KinectV2Sides.Mirror(mirrored);
+                    body = mirrored;
+                }
+                uint has = RetargetSolver.PresentJoints(body);
+                float perf = RetargetSolver.HeightAboveStanding(body.Positions, has, frame.FloorPlane, standLowest);
+                if (perf == float.MaxValue)
+                    continue;
+                float shift = perf * scale - lowest;
+                if (!smooth)
+                {
+                    offset[i] = shift;
+                    continue;
+                }
+                // The pelvis height as the solver's root takes it (RootPosition; any constant is fine, only the
+                // offset's change over time is smoothed). Without vertical movement the hips do not follow it.
+                // A frame without the pelvis keeps its own shift (in pelvis[], its offset NaN) and breaks the run.
+                pelvis[i] = 0f;
+                if (solver.Options.VerticalMovement)
+                {
+                    if ((has & (1u << (int)KinectV2Joint.SpineBase)) == 0)
+                    {
+                        pelvis[i] = shift;
+                        continue;
+                    }
+                    var sb = body.Positions[(int)KinectV2Joint.SpineBase];
+                    var plane = frame.FloorPlane;
+                    pelvis[i] = (plane != Vector4.Zero ? plane.X * sb.X + plane.Y * sb.Y + plane.Z * sb.Z + plane.W : sb.Y) * scale;
+                }
+                offset[i] = pose.HipsPosition.Y + shift - pelvis[i];
+                footBelowHips[i] = lowest - pose.HipsPosition.Y;
+            }
+            if (smooth)
+            {
+                GroundingHeightSmoother.Smooth(offset, seconds);
+                // Where the smoothed height puts a foot under the floor, lift by a smooth envelope of how far:
+                // lifting just those frames would step the whole body there and back.
+                var lift = footBelowHips;
+                for (int i = 0; i < n; i++)
+                    lift[i] = float.IsNaN(offset[i]) ? 0f : MathF.Max(0f, -(footBelowHips[i] + pelvis[i] + offset[i]));
+                GroundingHeightSmoother.Envelope(lift, seconds);
+                for (int i = 0; i < n; i++)
+                    offset[i] += lift[i];
+            }
+            for (int i = 0; i < n; i++)
             {
                 poses.Get(i, pose);
                 float lowest = FootHeight(pose, solver);
                 if (lowest == float.MaxValue)
                     continue;
-                var frame = input(i);
-                float perf = float.MaxValue;
-                if (pose.IsValid && frame.BodyCount > 0)
-                {
-                    var body = frame.Bodies[0];
-                    if (solver.Options.Mirror)
-                    {
-                        // The solver measured the mirrored body: the same heights, the sides swapped.
-                        mirrored.CopyFrom(body);
-                        KinectV2Sides.Mirror(mirrored);
-                        body = mirrored;
-                    }
-                    perf = RetargetSolver.HeightAboveStanding(body.Positions, RetargetSolver.PresentJoints(body), frame.FloorPlane, standLowest);
-                }
                 float shift;
-                if (perf != float.MaxValue)
-                    shift = perf * scale + EditedHipsHeight(takeTimes, edits, frame.Timestamp, hipsParentRest) - lowest;
-                else
+                if (float.IsNaN(offset[i]) && float.IsNaN(pelvis[i]))
                     shift = MathF.Max(0f, -lowest);
-                // Nothing below the floor, whatever a hips edit asked for.
+                else
+                    shift = (float.IsNaN(offset[i]) ? pelvis[i] : smooth ? pelvis[i] + offset[i] - pose.HipsPosition.Y : offset[i])
+                            + EditedHipsHeight(takeTimes, edits, input(i).Timestamp, hipsParentRest);
+                // Nothing below the floor, whatever a hips edit or the smoothing asked for.
                 shift = MathF.Max(shift, -lowest);
                 if (shift != 0f)
                 {

@@ -1,16 +1,16 @@
 // What the foot grounding reads of each picked frame, kept once the picked frames are let go: the time, the
-// floor and the performer's ankles and feet (about 90 bytes a frame, against 430 for the picked frames).
+// floor and the performer's pelvis, ankles and feet (about 100 bytes a frame, against 430 for the picked frames).
 using System.Numerics;
 
 namespace KinectMocap
 {
     internal sealed class GroundingFrames
     {
-        /// <summary>The joints FootGrounding reads of a body (RetargetSolver.HeightAboveStanding); a mirrored
-        /// bake swaps them among themselves, so they are all it needs.</summary>
+        /// <summary>The joints FootGrounding reads of a body (RetargetSolver.HeightAboveStanding, and the pelvis
+        /// its smoothing measures from); a mirrored bake swaps them among themselves, so they are all it needs.</summary>
         private static readonly int[] Joints =
         {
-            (int)KinectV2Joint.AnkleLeft, (int)KinectV2Joint.AnkleRight, (int)KinectV2Joint.FootLeft, (int)KinectV2Joint.FootRight,
+            (int)KinectV2Joint.SpineBase, (int)KinectV2Joint.AnkleLeft, (int)KinectV2Joint.AnkleRight, (int)KinectV2Joint.FootLeft, (int)KinectV2Joint.FootRight,
         };
 
         private readonly long[] _timestamps;
