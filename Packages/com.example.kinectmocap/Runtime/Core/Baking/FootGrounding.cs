@@ -65,7 +65,9 @@ namespace KinectMocap
             // First, per frame, how far the grounded hips are from where the pelvis alone would put them (NaN
             // where no tracked performer says), smoothed over time: per frame the grounding follows the lowest
             // ankle or foot joint, whose leftover noise would otherwise move the whole body. 20 bytes a frame,
-            // and the smoother's scratch while it runs. An unfiltered bake is left exactly as measured.
+            // and the smoother's scratch while it runs. An unfiltered bake is left exactly as measured, and so is
+            // one whose hips do not follow the pelvis up and down (then the grounding is all the vertical motion).
+            smooth = smooth && solver.Options.VerticalMovement;
             int n = poses.Count;
             var offset = new float[n];
             var pelvis = new float[n];
@@ -100,20 +102,16 @@ namespace KinectMocap
                     continue;
                 }
                 // The pelvis height as the solver's root takes it (RootPosition; any constant is fine, only the
-                // offset's change over time is smoothed). Without vertical movement the hips do not follow it.
-                // A frame without the pelvis keeps its own shift (in pelvis[], its offset NaN) and breaks the run.
-                pelvis[i] = 0f;
-                if (solver.Options.VerticalMovement)
+                // offset's change over time is smoothed). A frame without the pelvis keeps its own shift (in
+                // pelvis[], its offset NaN) and breaks the run.
+                if ((has & (1u << (int)KinectV2Joint.SpineBase)) == 0)
                 {
-                    if ((has & (1u << (int)KinectV2Joint.SpineBase)) == 0)
-                    {
-                        pelvis[i] = shift;
-                        continue;
-                    }
-                    var sb = body.Positions[(int)KinectV2Joint.SpineBase];
-                    var plane = frame.FloorPlane;
-                    pelvis[i] = (plane != Vector4.Zero ? plane.X * sb.X + plane.Y * sb.Y + plane.Z * sb.Z + plane.W : sb.Y) * scale;
+                    pelvis[i] = shift;
+                    continue;
                 }
+                var sb = body.Positions[(int)KinectV2Joint.SpineBase];
+                var plane = frame.FloorPlane;
+                pelvis[i] = (plane != Vector4.Zero ? plane.X * sb.X + plane.Y * sb.Y + plane.Z * sb.Z + plane.W : sb.Y) * scale;
                 offset[i] = pose.HipsPosition.Y + shift - pelvis[i];
                 footBelowHips[i] = lowest - pose.HipsPosition.Y;
             }
@@ -136,11 +134,13 @@ namespace KinectMocap
                 if (lowest == float.MaxValue)
                     continue;
                 float shift;
-                if (float.IsNaN(offset[i]) && float.IsNaN(pelvis[i]))
-                    shift = MathF.Max(0f, -lowest);
-                else
-                    shift = (float.IsNaN(offset[i]) ? pelvis[i] : smooth ? pelvis[i] + offset[i] - pose.HipsPosition.Y : offset[i])
+                if (!float.IsNaN(offset[i]))
+                    shift = (smooth ? pelvis[i] + offset[i] - pose.HipsPosition.Y : offset[i])
                             + EditedHipsHeight(takeTimes, edits, input(i).Timestamp, hipsParentRest);
+                else if (!float.IsNaN(pelvis[i]))
+                    shift = pelvis[i] + EditedHipsHeight(takeTimes, edits, input(i).Timestamp, hipsParentRest); // no pelvis: its own shift
+                else
+                    shift = MathF.Max(0f, -lowest);
                 // Nothing below the floor, whatever a hips edit or the smoothing asked for.
                 shift = MathF.Max(shift, -lowest);
                 if (shift != 0f)

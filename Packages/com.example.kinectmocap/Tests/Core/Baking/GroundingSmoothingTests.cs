@@ -38,6 +38,57 @@ namespace KinectMocap.Tests
             return highest;
         }
 
+        [Test]
+        public void Envelope_CoversEveryLift_AndRampsInAndOut()
+        {
+            var seconds = new double[31];
+            for (int i = 0; i < seconds.Length; i++)
+                seconds[i] = i / 30.0;
+            var lift = new float[31];
+            lift[15] = 0.004f;
+            lift[16] = 0.006f;
+            var original = (float[])lift.Clone();
+            GroundingHeightSmoother.Envelope(lift, seconds);
+            for (int i = 0; i < lift.Length; i++)
+                Assert.That(lift[i], Is.GreaterThanOrEqualTo(original[i]), $"frame {i}");
+            // 0.2 s either side at 30 fps: frames 10-21 lifted, no step over half the peak between neighbours.
+            Assert.That(lift[9], Is.EqualTo(0f));
+            Assert.That(lift[22], Is.EqualTo(0f));
+            Assert.That(lift[12], Is.GreaterThan(0f).And.LessThan(0.006f));
+            for (int i = 1; i < lift.Length; i++)
+                Assert.That(Math.Abs(lift[i] - lift[i - 1]), Is.LessThan(0.002f), $"step at frame {i}");
+        }
+
+        [Test]
+        public void Smooth_RemovesNoise_AndDoesNotSmoothAcrossAGap()
+        {
+            var rng = new Random(3);
+            int n = 120;
+            var seconds = new double[n];
+            var offsets = new float[n];
+            for (int i = 0; i < n; i++)
+            {
+                // Two runs 2 s apart (over the 1 s gap), 5 cm apart in height, each with 5 mm of noise.
+                seconds[i] = i / 30.0 + (i >= 60 ? 2.0 : 0.0);
+                offsets[i] = (i >= 60 ? 0.05f : 0f) + (float)(0.005 * (rng.NextDouble() * 2 - 1));
+            }
+            double before = Rms(offsets, 0, 60, 0f) + Rms(offsets, 60, 120, 0.05f);
+            GroundingHeightSmoother.Smooth(offsets, seconds);
+            double after = Rms(offsets, 0, 60, 0f) + Rms(offsets, 60, 120, 0.05f);
+            TestContext.WriteLine($"noise RMS {before * 500:F2} mm -> {after * 500:F2} mm");
+            Assert.That(after, Is.LessThan(0.5 * before), "noise left");
+            Assert.That(Math.Abs(offsets[59]), Is.LessThan(0.005), "the first run's end is not pulled to the second");
+            Assert.That(Math.Abs(offsets[60] - 0.05), Is.LessThan(0.005), "the second run's start is not pulled to the first");
+        }
+
+        private static double Rms(float[] values, int from, int to, float around)
+        {
+            double sum = 0;
+            for (int i = from; i < to; i++)
+                sum += (values[i] - around) * (values[i] - around);
+            return Math.Sqrt(sum / (to - from));
+        }
+
         [TestCase(1)]
         [TestCase(2)]
         public void Hop_StillLeavesTheFloor(int seed)
