@@ -64,8 +64,8 @@ namespace KinectMocap
             var pose = new HumanoidPose();
             // First, per frame, how far the grounded hips are from where the pelvis alone would put them (NaN
             // where no tracked performer says), smoothed over time: per frame the grounding follows the lowest
-            // ankle or foot joint, whose leftover noise would otherwise move the whole body. 20 bytes a frame,
-            // and the smoother's scratch while it runs. An unfiltered bake is left exactly as measured, and so is
+            // ankle or foot joint, whose leftover noise would otherwise move the whole body. 24 bytes a frame
+            // while it runs. An unfiltered bake is left exactly as measured, and so is
             // one whose hips do not follow the pelvis up and down (then the grounding is all the vertical motion).
             smooth = smooth && solver.Options.VerticalMovement;
             int n = poses.Count;

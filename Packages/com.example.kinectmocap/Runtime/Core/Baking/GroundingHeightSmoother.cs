@@ -1,7 +1,6 @@
 // Smooths, over a take, how far the grounding moves the hips from where the performer's pelvis puts them
 // (zero lag), so the leftover noise of the lowest ankle or foot joint does not move the whole body.
 using System;
-using System.Numerics;
 
 namespace KinectMocap
 {
@@ -10,13 +9,15 @@ namespace KinectMocap
     /// a crouch is in the pelvis height, so what is left changes only as the leg pose changes the difference
     /// of proportions, and slowly; a low fixed cutoff takes out the noise without flattening a jump. Runs of
     /// consecutive frames with an offset (NaN: none) and no gap over <see cref="MaxGapSeconds"/> are smoothed
-    /// separately (a zero-lag Rauch–Tung–Striebel smoother on a white-jerk model, whose response is the
-    /// low-pass 1 / (1 + (f / <see cref="CutoffHz"/>)⁶)). Scratch is about 250 bytes a frame of a run while it runs.</summary>
+    /// separately, in place.</summary>
     internal static class GroundingHeightSmoother
     {
         /// <summary>Cutoff of the offset's smoothing (Hz). Measured on the hop, kick and walk at 1.5 cm (seeds 1-2):
-        /// 0.5, 1 and 2 Hz leave about the same jitter; 2 Hz needs the least lifting off the floor.</summary>
+        /// 1, 2 and 3 Hz leave the same jitter within 0.01x the truth's; 1 Hz lets the hop's flight overshoot most.</summary>
         public const double CutoffHz = 2.0;
+
+        /// <summary>First-order stages each way.</summary>
+        private const int Stages = 2;
 
         /// <summary>Half-width of the lift envelope's bumps (seconds): 0.1-0.35 s measured alike, 0.2 s taken.</summary>
         public const double LiftHalfWidthSeconds = 0.2;
@@ -27,7 +28,6 @@ namespace KinectMocap
         /// <summary>Smooths <paramref name="offsets"/> (one per frame, NaN where there is none) in place.</summary>
         public static void Smooth(float[] offsets, double[] seconds)
         {
-            var kalman = new KinematicTrackSmoother();
             int n = offsets.Length;
             int start = 0;
             while (start < n)
@@ -41,7 +41,7 @@ namespace KinectMocap
                 while (end < n && !float.IsNaN(offsets[end]) && seconds[end] > seconds[end - 1]
                        && seconds[end] - seconds[end - 1] <= MaxGapSeconds)
                     end++;
-                SmoothRun(kalman, offsets, seconds, start, end);
+                SmoothRun(offsets, seconds, start, end);
                 start = end;
             }
         }
@@ -69,30 +69,30 @@ namespace KinectMocap
 
         private static float Bump(float height, double x) => (float)(height * 0.5 * (1.0 + Math.Cos(Math.PI * x)));
 
-        private static void SmoothRun(KinematicTrackSmoother kalman, float[] offsets, double[] seconds, int start, int end)
+        /// <summary>Zero-phase low-pass of one run in place: two first-order stages (time constant 1 / (2π
+        /// <see cref="CutoffHz"/>), coefficients from each step's own dt) run forwards, then the same backwards;
+        /// the response is 1 / (1 + (f / CutoffHz)²)². Each pass starts at its first sample, so a constant
+        /// offset is kept exactly. No scratch: the take's grounding runs at the bake's peak memory.</summary>
+        private static void SmoothRun(float[] offsets, double[] seconds, int start, int end)
         {
-            int count = end - start;
-            if (count < 2)
+            if (end - start < 2)
                 return;
-            var t = new double[count];
-            var z = new Vector3[count];
-            var r = new double[count];
-            var q = new double[count];
-            var use = new bool[count];
-            // r = 1 and q = r ω⁶: only their ratio sets the response.
-            double qc = Math.Pow(2 * Math.PI * CutoffHz, 6);
-            for (int k = 0; k < count; k++)
+            double tau = 1.0 / (2 * Math.PI * CutoffHz);
+            for (int stage = 0; stage < Stages; stage++)
             {
-                t[k] = seconds[start + k] - seconds[start];
-                z[k] = new Vector3(offsets[start + k], 0f, 0f);
-                r[k] = 1.0;
-                q[k] = qc;
-                use[k] = true;
+                double y = offsets[start];
+                for (int i = start + 1; i < end; i++)
+                {
+                    y += (1.0 - Math.Exp(-(seconds[i] - seconds[i - 1]) / tau)) * (offsets[i] - y);
+                    offsets[i] = (float)y;
+                }
+                y = offsets[end - 1];
+                for (int i = end - 2; i >= start; i--)
+                {
+                    y += (1.0 - Math.Exp(-(seconds[i + 1] - seconds[i]) / tau)) * (offsets[i] - y);
+                    offsets[i] = (float)y;
+                }
             }
-            if (!kalman.Smooth(count, t, z, r, use, q))
-                return;
-            for (int k = 0; k < count; k++)
-                offsets[start + k] = z[k].X;
         }
     }
 }

@@ -98,15 +98,15 @@ namespace KinectMocap.Tests
 
         // Grounded, as the bake writes it: the grounding smooths over time how far it moves the hips from the
         // pelvis (GroundingHeightSmoother), so the lowest ankle or foot joint's leftover noise no longer moves
-        // the whole body. Measured 0.98-1.29x grounded against 0.99-1.26x before grounding (it was 1.11-1.60x),
+        // the whole body. Measured 0.97-1.28x grounded against 0.99-1.26x before grounding (it was 1.11-1.60x),
         // and no foot under the floor. The walk's seed 2 is over 1.5x before grounding already (the filter's,
-        // 1.97x; it was 3.11x grounded), so there only what the grounding adds is held.
+        // 1.97x; 1.98x grounded, it was 3.11x), so there only what the grounding adds is held.
         [TestCase("Hop", 1, 1.5)]
         [TestCase("Hop", 2, 1.5)]
         [TestCase("Kick", 1, 1.5)]
         [TestCase("Kick", 2, 1.5)]
         [TestCase("WalkInPlace", 1, 1.5)]
-        [TestCase("WalkInPlace", 2, 2.1)]
+        [TestCase("WalkInPlace", 2, 2.05)]
         public void WhiteNoise_JitterGrounded_IsWithinTarget(string name, int seed, double most)
         {
             var motion = Motion(name, out float distance);
@@ -119,7 +119,7 @@ namespace KinectMocap.Tests
                                   $"lowest foot {grounded.LowestFootMetres * 1000:F1} mm, {grounded.FramesUnderFloor} frames under, " +
                                   $"limbs {grounded.LimbMeanDegrees:F2}/{grounded.LimbP95Degrees:F1} ({ungrounded.LimbMeanDegrees:F2}/{ungrounded.LimbP95Degrees:F1} before)");
             Assert.That(grounded.JitterRatio, Is.LessThanOrEqualTo(most));
-            Assert.That(grounded.JitterRatio - ungrounded.JitterRatio, Is.LessThanOrEqualTo(0.05), "jitter the grounding adds");
+            Assert.That(grounded.JitterRatio - ungrounded.JitterRatio, Is.LessThanOrEqualTo(0.04), "jitter the grounding adds");
             Assert.That(grounded.LowestFootMetres, Is.GreaterThanOrEqualTo(-0.005), "lowest foot");
             Assert.That(grounded.FramesUnderFloor, Is.EqualTo(0), "frames under the floor");
         }
