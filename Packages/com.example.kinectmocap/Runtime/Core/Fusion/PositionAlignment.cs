@@ -16,7 +16,8 @@ namespace KinectMocap
     internal static class PositionAlignment
     {
         public const double RadiusFrames = 2.0;
-        private const int StepsPerFrame = 4;
+        /// <summary>Whole frames either side of the lowest cost that the trough's parabola is fitted through.</summary>
+        private const int FitFrames = 2;
 
         /// <summary>The refined offset (ticks, B minus A), or the clock's own when the pose does not bring the
         /// bodies together (under half the joint pairs within the calibration's inlier distance: a wrong pose),
@@ -52,43 +53,39 @@ namespace KinectMocap
                 }
                 return fit.Cost(pose) / pairs.Count;
             }
-            // Whole frames first over ±RadiusFrames, then quarter frames within a frame of the best.
+            // Whole frames only, over ±RadiusFrames and one frame beyond for the fit. Every whole-frame trial pairs B
+            // with A at the same fraction between A's frames, so A's interpolated noise is the same at each; at a
+            // fractional trial the interpolation averages A's noise down (to half its variance midway), a dip in the
+            // cost one frame apart that outweighs a slow motion's shallow trough (a squat's minimum sat a third of a
+            // frame off, 11 ms).
             int radius = (int)RadiusFrames;
-            var coarse = new double[2 * radius + 1];
-            for (int k = -radius; k <= radius; k++)
+            int span = radius + FitFrames - 1;
+            var costs = new double[2 * span + 1];
+            for (int k = -span; k <= span; k++)
             {
-                coarse[k + radius] = Cost(k, k == 0);
-                if (double.IsNaN(coarse[k + radius]))
+                costs[k + span] = Cost(k, k == 0);
+                if (double.IsNaN(costs[k + span]))
                     return offset;
             }
-            int bestFrame = 0;
-            for (int i = 1; i < coarse.Length; i++)
-                if (coarse[i] < coarse[bestFrame])
-                    bestFrame = i;
-            if (bestFrame == 0 || bestFrame == coarse.Length - 1 || double.IsInfinity(coarse[bestFrame]))
-                return offset;
-            double centre = bestFrame - radius;
-            var costs = new double[2 * StepsPerFrame + 1];
-            for (int x = -StepsPerFrame; x <= StepsPerFrame; x++)
-                costs[x + StepsPerFrame] = x % StepsPerFrame == 0 ? coarse[bestFrame + x / StepsPerFrame] : Cost(centre + (double)x / StepsPerFrame, false);
-            int best = 0;
-            for (int i = 1; i < costs.Length; i++)
+            int best = span - radius;
+            for (int i = best + 1; i <= span + radius; i++)
                 if (costs[i] < costs[best])
                     best = i;
-            // Least-squares parabola v = p + q x + r x² through the finite costs within a frame of the lowest:
-            // the cost is flat near its minimum and noisy, so more points steady the vertex.
+            if (best == span - radius || best == span + radius || double.IsInfinity(costs[best]))
+                return offset;
+            // Least-squares parabola v = p + q x + r x² through the whole-frame costs within FitFrames of the lowest:
+            // its vertex is the sub-frame offset, unbiased by the interpolation, and more points steady it.
             var parabola = new ParabolaFit();
-            for (int x = -StepsPerFrame; x <= StepsPerFrame; x++)
+            for (int x = -FitFrames; x <= FitFrames; x++)
             {
                 int i = best + x;
-                if (i < 0 || i >= costs.Length || double.IsInfinity(costs[i]))
-                    continue;
-                parabola.Add(x, costs[i]);
+                if (i >= 0 && i < costs.Length && !double.IsInfinity(costs[i]))
+                    parabola.Add(x, costs[i]);
             }
             double vertex = 0.0;
-            if (parabola.Count >= 5 && parabola.TryFit(out double q, out double r) && r > 0)
-                vertex = Math.Max(-StepsPerFrame, Math.Min(StepsPerFrame, -q / (2 * r)));
-            return offset + (centre + (best - StepsPerFrame + vertex) / StepsPerFrame) * stepTicks;
+            if (parabola.Count >= 3 && parabola.TryFit(out double q, out double r) && r > 0)
+                vertex = Math.Max(-1.0, Math.Min(1.0, -q / (2 * r)));
+            return offset + (best - span + vertex) * stepTicks;
         }
     }
 }
