@@ -16,6 +16,7 @@ namespace KinectMocap
         private const int ValleyFrames = 8;
         private const double ValleyGain = 0.7;
         private const double ValleyMedian = 1.01;
+        private const double ValleyCloser = 0.97;
 
         private ClockedCalibration(CalibrationResult result, ClockModel clock, ClockEstimate? estimate)
         {
@@ -41,10 +42,10 @@ namespace KinectMocap
         /// (<see cref="ClockEstimator"/>) and 2 of the swap-free rigid scan round its best (<see cref="RigidClockScan"/>),
         /// keep the success whose frames the fit brings closest (calibration.md, "Clocks unknown"); then up to three
         /// rounds of <see cref="ClockEstimator.Estimate"/> with the calibrated pose (what <c>fuse --clock auto</c>
-        /// computes with that pose) and calibrating again, until the clock moves by under 0.1 ms; then, unless the
-        /// fit grades Good, the clock within ±8 frames at which the take's 2 s blocks agree best (a steady turn's
-        /// clock/rotation valley), kept when it calibrates with blocks agreeing 30% better and a median pair
-        /// distance no more than 1% worse. Throws MocapFormatException
+        /// computes with that pose) and calibrating again, until the clock moves by under 0.1 ms; then the clock
+        /// within ±8 frames at which the take's 2 s blocks agree best (a steady turn's clock/rotation valley), kept
+        /// when it calibrates with blocks agreeing 30% better and a median pair distance no more than 1% worse, or
+        /// with blocks agreeing better and a median pair distance 3% smaller. Throws MocapFormatException
         /// when the recordings share too little motion to estimate the clock; a fit it cannot trust is a refused
         /// result (InconsistentFit), never a wrong one graded Good.</summary>
         public static ClockedCalibration Estimated(BodyRecording reference, BodyRecording other, ClockEstimator? estimator = null, CalibrationSettings? settings = null)
@@ -116,7 +117,10 @@ namespace KinectMocap
                 estimate = posed;
                 result = again;
             }
-            if (Fitted(result) && result.Quality != CalibrationQuality.Good)
+            // Also when the fit grades Good: a steady turn's valley can hold a clock 10 ms off with a pose graded Good
+            // (0.8°, 3.5 cm off for a sensor at 90°), now that the position refinement no longer drifts to the
+            // instant where interpolation happens to hide A's noise.
+            if (Fitted(result))
             {
                 var valley = ValleyScan(reference, other, result, estimate.Clock, settings);
                 if (valley != null)
@@ -124,9 +128,12 @@ namespace KinectMocap
                     var better = SensorCalibrator.Calibrate(reference, other, valley.Value, settings);
                     // Kept only when the blocks agree clearly better at no cost in fit: on a motion whose torso barely
                     // moves (a squat, a wave seen from behind) the blocks hardly depend on the clock, and their noise
-                    // alone would otherwise drag the clock hundreds of milliseconds off.
+                    // alone would otherwise drag the clock hundreds of milliseconds off. Or when the blocks agree better
+                    // and the pairs lie clearly (3%) closer: the valley's far side, which the refinement's local refit
+                    // from the valley's pose does not reach.
                     if (better.Success && better.PairMedian <= ValleyMedian * result.PairMedian &&
-                        (!result.Success || better.BlockDegrees < ValleyGain * result.BlockDegrees))
+                        (!result.Success || better.BlockDegrees < ValleyGain * result.BlockDegrees ||
+                         better.BlockDegrees < result.BlockDegrees && better.PairMedian < ValleyCloser * result.PairMedian))
                     {
                         result = better;
                         estimate = new ClockEstimate(valley.Value, estimate.Score, estimate.OverlapSeconds, estimate.DriftWindows);
