@@ -38,14 +38,16 @@ namespace KinectMocap.Pipeline.Tests
         }
 
         /// <summary>The targets with equal noise, met by the default weights (measured per view, each joint at
-        /// its own distance): 0.97-1.02x the ideal and 0.54-0.74x the better sensor here (2026-12-18, seeds 1 and 2).
+        /// its own distance): 0.97-1.03x the ideal and 0.54-0.74x the better sensor here (2026-12-18, seeds 1 and 2).
         /// `--weights view` is 1.12-1.37x the ideal on the same runs (it weighs an equally noisy side view at 0.6 and a
-        /// back view at 0.3). The squat at 90° is left out: its clock estimate is 10-16 ms off (calibration's), and
-        /// fusion with B's samples that far off in time is 1.04-1.11x an ideal that has the true clocks.</summary>
+        /// back view at 0.3). The squat needs its clock within a few milliseconds (the ideal has the true clocks): 10-16 ms
+        /// off it was 1.04-1.11x the ideal; with the whole-frame position refinement it is 0.3-0.9 ms off and
+        /// 0.98-0.99x, at 90° as at 180°.</summary>
         [TestCase("turn", "-2.5,0,2.5,90")]
         [TestCase("turn", "0,0,5,180")]
         [TestCase("arm-circles", "-2.5,0,2.5,90")]
         [TestCase("arm-circles", "0,0,5,180")]
+        [TestCase("squat", "-2.5,0,2.5,90")]
         [TestCase("squat", "0,0,5,180")]
         [TestCase("hop", "0,0,5,180")]
         [TestCase("kick", "-2.5,0,2.5,90")]

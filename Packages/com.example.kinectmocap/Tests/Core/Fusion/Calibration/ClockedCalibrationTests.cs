@@ -20,6 +20,25 @@ namespace KinectMocap.Tests
             Assert.That(System.Math.Abs(ms), Is.LessThan(FrameMs), what + ": the clock within a frame");
         }
 
+        /// <summary>A squat is slow: its joints' trough in time is shallow, and the position refinement's quarter-frame
+        /// trials, pairing B with A interpolated to different fractions of a frame (which averages A's noise by
+        /// different amounts), put its minimum 10-35 ms off. Fitted through whole-frame trials it is 0.3-2.4 ms
+        /// (2026-12-18, seeds 1-3); a tenth of a frame is the target. And what <c>fuse --clock auto</c> computes with
+        /// the calibrated pose is the calibration's clock (no valley scan moves a squat's).</summary>
+        [TestCase(90f, 1)]
+        [TestCase(90f, 2)]
+        [TestCase(180f, 1)]
+        [TestCase(180f, 2)]
+        public void Squat_ClockWithinATenthOfAFrame_AndFuseEstimatesTheSameClock(float degrees, int seed)
+        {
+            var runs = UnknownClockRig.Film("Squat", seed, 1f, 1f, degrees);
+            var c = ClockedCalibration.Estimated(runs[0].Recording, runs[1].Recording);
+            AssertWithinTarget($"Squat at {degrees}°", c, runs[1]);
+            Assert.That(System.Math.Abs(UnknownClockRig.ClockErrorMs(c, runs[1])), Is.LessThan(FrameMs / 10), "a tenth of a frame");
+            var fused = new ClockEstimator().Estimate(runs[0].Recording, RigidPose.Identity, runs[1].Recording, c.Result.Transform);
+            Assert.That(System.Math.Abs(fused.Clock.OffsetTicks - c.Clock.OffsetTicks) / 1e4, Is.LessThan(0.1), "fuse --clock auto, ms");
+        }
+
         /// <summary>Marching on the spot used to throw (its channels correlated negatively at the weight's lag and
         /// counted as noise), the CMU walk from behind locked 4.8 s off (B's signature needed all 16 points seen).</summary>
         [TestCase("WalkInPlace", 90f, 1)]
