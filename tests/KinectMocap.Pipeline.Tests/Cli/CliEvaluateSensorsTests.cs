@@ -19,7 +19,13 @@ namespace KinectMocap.Pipeline.Tests
                 Assert.That(run.Output, Does.Contain(column));
             Assert.That(run.Output, Does.Contain("clock offset 500.0 ms").And.Contain("B minus A"), "B's simulated clock, with the sign");
             Assert.That(run.Output, Does.Match(@"calibration B: error \d+\.\d\d°, \d+\.\d\d cm"));
-            Assert.That(run.Output, Does.Match(@"clock B: +error \d+\.\d{3} ms; estimated offset 5\d\d\.\d+ ms"));
+            // The error is the estimate's distance from the true 500 ms: this turn's clock is 494.5 ms (the valley scan's), 5.5 ms early.
+            var clock = System.Text.RegularExpressions.Regex.Match(run.Output, @"clock B: +error (\d+\.\d{3}) ms; estimated offset (\d+\.\d+) ms");
+            Assert.That(clock.Success, Is.True, "the clock line");
+            double error = double.Parse(clock.Groups[1].Value, System.Globalization.CultureInfo.InvariantCulture);
+            double offset = double.Parse(clock.Groups[2].Value, System.Globalization.CultureInfo.InvariantCulture);
+            Assert.That(System.Math.Abs(error), Is.LessThan(10.0), "clock error, ms");
+            Assert.That(System.Math.Abs(offset - 500.0), Is.EqualTo(error).Within(0.002), "the error is the estimate's distance from the true 500 ms");
             Assert.That(run.Output, Does.Match(@"fused limbs: x0\.\d{3} the better sensor, x1\.\d{3} the ideal"),
                 "the fused take beats the better sensor and does not beat the ideal");
             Assert.That(System.IO.File.Exists(dir.File("t.png")));
