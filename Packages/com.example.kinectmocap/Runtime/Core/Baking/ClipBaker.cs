@@ -337,13 +337,7 @@ namespace KinectMocap
                 throw new MocapFormatException($"joint set {take.JointSet} cannot be baked (Kinect v2 or Azure Kinect)", take.SourceName);
             var converted = new BodyRecording(JointSets.KinectV2, take.NominalRate, take.SourceName);
             foreach (var frame in take.Frames)
-            {
-                var copy = converted.AddFrame(frame.Timestamp);
-                copy.FloorPlane = frame.FloorPlane;
-                copy.SensorId = frame.SensorId;
-                for (int b = 0; b < frame.BodyCount; b++)
-                    AzureKinectMapping.ToKinectV2(frame.Bodies[b], copy.AddBody());
-            }
+                AzureKinectMapping.ToKinectV2(frame, converted.AddFrame(frame.Timestamp));
             return converted;
         }
     }

@@ -52,15 +52,7 @@ namespace KinectMocap
         {
             if (!_fromAzure)
                 return _take.Get(TakeFrame(index), scratch);
-            // As ToKinectV2 makes each frame: timestamp, floor, sensor and the bodies mapped, nothing else.
-            var frame = _take.Get(TakeFrame(index), _azure);
-            scratch.Clear();
-            scratch.JointSet = JointSets.KinectV2;
-            scratch.Timestamp = frame.Timestamp;
-            scratch.FloorPlane = frame.FloorPlane;
-            scratch.SensorId = frame.SensorId;
-            for (int b = 0; b < frame.BodyCount; b++)
-                AzureKinectMapping.ToKinectV2(frame.Bodies[b], scratch.AddBody());
+            AzureKinectMapping.ToKinectV2(_take.Get(TakeFrame(index), _azure), scratch);
             return scratch;
         }
 

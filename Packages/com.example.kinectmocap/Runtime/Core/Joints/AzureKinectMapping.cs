@@ -117,6 +117,26 @@ namespace KinectMocap
             }
         }
 
+        /// <summary>Fills <paramref name="kinect"/> with <paramref name="azure"/>'s frame read as Kinect v2:
+        /// timestamp, floor, sensor and every body mapped (<see cref="ToKinectV2(Body, Body)"/>), nothing else.
+        /// Allocates nothing once <paramref name="kinect"/> has storage for the bodies; two different frames.</summary>
+        public static void ToKinectV2(BodyFrame azure, BodyFrame kinect)
+        {
+            if (azure == null)
+                throw new ArgumentNullException(nameof(azure));
+            if (kinect == null)
+                throw new ArgumentNullException(nameof(kinect));
+            if (ReferenceEquals(azure, kinect))
+                throw new ArgumentException("the Azure and Kinect v2 frames must be different objects", nameof(kinect));
+            kinect.Clear();
+            kinect.JointSet = JointSets.KinectV2;
+            kinect.Timestamp = azure.Timestamp;
+            kinect.FloorPlane = azure.FloorPlane;
+            kinect.SensorId = azure.SensorId;
+            for (int b = 0; b < azure.BodyCount; b++)
+                ToKinectV2(azure.Bodies[b], kinect.AddBody());
+        }
+
         /// <summary>Fills <paramref name="kinect"/> (Kinect v2 joint order) from <paramref name="azure"/>
         /// (Azure order): positions, states and confidences per joint, plus the body's id, tracking,
         /// hand and face flags. Orientations are cleared and HasOrientations is false, because Azure's

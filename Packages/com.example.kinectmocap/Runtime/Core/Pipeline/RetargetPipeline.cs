@@ -60,13 +60,7 @@ namespace KinectMocap
         /// this pipeline owns; allocation-free once its bodies exist.</summary>
         private BodyFrame MapAzure(BodyFrame azure)
         {
-            _mapped.Clear();
-            _mapped.JointSet = JointSets.KinectV2;
-            _mapped.Timestamp = azure.Timestamp;
-            _mapped.SensorId = azure.SensorId;
-            _mapped.FloorPlane = azure.FloorPlane;
-            for (int b = 0; b < azure.BodyCount; b++)
-                AzureKinectMapping.ToKinectV2(azure.Bodies[b], _mapped.AddBody());
+            AzureKinectMapping.ToKinectV2(azure, _mapped);
             return _mapped;
         }
 

@@ -39,6 +39,32 @@ namespace KinectMocap.Tests
         };
 
         [Test]
+        public void AFrame_IsMappedWithItsTimeFloorSensorAndEveryBody_IntoAFrameReused()
+        {
+            var azure = new BodyFrame(JointSets.AzureKinect) { Timestamp = 123_456, SensorId = 3, FloorPlane = new Vector4(0f, 1f, 0f, 0.8f) };
+            for (int b = 0; b < 2; b++)
+            {
+                var body = azure.AddBody();
+                body.TrackingId = (ulong)(10 + b);
+                body.IsTracked = true;
+                body.SetJoint((int)AzureKinectJoint.WristLeft, new Vector3(0.1f * (b + 1), 1f, 2f), JointTrackingState.Tracked);
+            }
+            var kinect = new BodyFrame(JointSets.KinectV2);
+            kinect.AddBody();
+            kinect.AddBody();
+            kinect.AddBody();
+            AzureKinectMapping.ToKinectV2(azure, kinect);
+            Assert.That(kinect.JointSet, Is.EqualTo(JointSets.KinectV2));
+            Assert.That(kinect.Timestamp, Is.EqualTo(123_456));
+            Assert.That(kinect.SensorId, Is.EqualTo(3));
+            Assert.That(kinect.FloorPlane, Is.EqualTo(new Vector4(0f, 1f, 0f, 0.8f)));
+            Assert.That(kinect.BodyCount, Is.EqualTo(2), "the frame's earlier bodies are cleared");
+            Assert.That(kinect.Bodies[1].TrackingId, Is.EqualTo(11UL));
+            Assert.That(kinect.Bodies[1].Positions[(int)KinectV2Joint.WristLeft], Is.EqualTo(new Vector3(0.2f, 1f, 2f)));
+            Assert.Throws<ArgumentException>(() => AzureKinectMapping.ToKinectV2(azure, azure));
+        }
+
+        [Test]
         public void Table_CoversEveryKinectJoint_AsWrittenOut()
         {
             Assert.That(s_expected.Length, Is.EqualTo(25));
