@@ -117,6 +117,10 @@ namespace KinectMocap
             }
             if (smooth)
             {
+                // On the frame grid, as the smoothers before it (see FrameGrid).
+                var grid = new double[n];
+                if (FrameGrid.TrySnap(seconds, n, grid, new long[n]))
+                    seconds = grid;
                 GroundingHeightSmoother.Smooth(offset, seconds);
                 // Where the smoothed height puts a foot under the floor, lift by a smooth envelope of how far:
                 // lifting just those frames would step the whole body there and back.

@@ -61,6 +61,11 @@ namespace KinectMocap
             var seconds = new double[n];
             for (int i = 0; i < n; i++)
                 seconds[i] = times[i];
+            // On the frame grid, as the joint smoother does: at the jittered stamps every frame is off by
+            // angular speed × jitter (see FrameGrid).
+            var grid = new double[n];
+            if (FrameGrid.TrySnap(seconds, n, grid, new long[n]))
+                seconds = grid;
             var series = new AdaptiveSeriesSmoother();
             series.Prepare(n, seconds, settings);
             var track = new Quaternion[n];

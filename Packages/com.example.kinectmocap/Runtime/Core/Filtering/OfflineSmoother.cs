@@ -163,7 +163,7 @@ namespace KinectMocap
             var pos = track.Positions;
             var st = track.States;
             var series = w.Series;
-            series.Prepare(n, seconds, s);
+            series.Prepare(n, OnGrid(seconds, n, w), s);
             w.EnsureRaw(n);
             for (int i = 0; i < n; i++)
                 Array.Copy(pos, track.At(i, 0), w.Raw, i * JointCount, JointCount);
@@ -224,6 +224,17 @@ namespace KinectMocap
                 BoneLengths.Hold(track, w.Lengths);
         }
 
+        /// <summary>The track's times on their frame grid (<see cref="FrameGrid"/>), else as stamped.</summary>
+        private static double[] OnGrid(double[] seconds, int n, Work w)
+        {
+            if (w.Times.Length < n)
+            {
+                w.Times = new double[n];
+                w.Frames = new long[n];
+            }
+            return FrameGrid.TrySnap(seconds, n, w.Times, w.Frames) ? w.Times : seconds;
+        }
+
         private static double MedianDistance(OfflineTrack track, int j, Work w)
         {
             int n = track.Count;
@@ -250,6 +261,8 @@ namespace KinectMocap
             public readonly OfflineNoiseGrowth Growth = new OfflineNoiseGrowth();
             public readonly float[] Lengths = new float[JointCount];
             public double[] Distances = Array.Empty<double>();
+            public double[] Times = Array.Empty<double>();
+            public long[] Frames = Array.Empty<long>();
             public Vector3[] Raw = Array.Empty<Vector3>();
             public double[] Factor = Array.Empty<double>();
             public bool[] Good = Array.Empty<bool>();

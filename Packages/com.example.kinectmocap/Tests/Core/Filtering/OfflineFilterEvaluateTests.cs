@@ -78,13 +78,18 @@ namespace KinectMocap.Tests
         }
 
         // The jitter target (≤ 1.5× the truth's) is the filter's, and the filter meets it on the hop, kick and walk
-        // at 1.5 cm (measured 0.99-1.26×); the bake's per-frame grounding, which follows the lowest ankle or foot
-        // joint, then adds 12-60% (grounded: 1.11-1.60×), so it is measured here with the grounding off.
+        // at 1.5 cm (measured 0.78-1.26×, the walk's seeds 1-4 1.11-1.20×); the bake's per-frame grounding, which
+        // follows the lowest ankle or foot joint, then adds 12-60% (grounded: 1.11-1.60×), so it is measured here
+        // with the grounding off. The walk's seeds 2-4 drop no frame, so their stamps stay jittered (±2 ms): they
+        // came out at 1.9-2.0× until the smoothers worked on the frame grid (FrameGrid).
         [TestCase("Hop", 1)]
         [TestCase("Hop", 2)]
         [TestCase("Kick", 1)]
         [TestCase("Kick", 2)]
         [TestCase("WalkInPlace", 1)]
+        [TestCase("WalkInPlace", 2)]
+        [TestCase("WalkInPlace", 3)]
+        [TestCase("WalkInPlace", 4)]
         public void WhiteNoise_JitterBeforeGrounding_IsWithinTarget(string name, int seed)
         {
             var motion = Motion(name, out float distance);
@@ -99,14 +104,17 @@ namespace KinectMocap.Tests
         // Grounded, as the bake writes it: the grounding smooths over time how far it moves the hips from the
         // pelvis (GroundingHeightSmoother), so the lowest ankle or foot joint's leftover noise no longer moves
         // the whole body. Measured 0.97-1.28x grounded against 0.99-1.26x before grounding (it was 1.11-1.60x),
-        // and no foot under the floor. The walk's seed 2 is over 1.5x before grounding already (the filter's,
-        // 1.97x; 1.98x grounded, it was 3.11x), so there only what the grounding adds is held.
+        // and no foot under the floor. The walk's seed 2 was 1.98x (1.97x before grounding) while the smoothers
+        // worked at the jittered stamps of a take with no dropped frame; on the frame grid it is 1.15x
+        // (hop 0.78-0.79x, kick 0.84-1.28x).
         [TestCase("Hop", 1, 1.5)]
         [TestCase("Hop", 2, 1.5)]
         [TestCase("Kick", 1, 1.5)]
         [TestCase("Kick", 2, 1.5)]
         [TestCase("WalkInPlace", 1, 1.5)]
-        [TestCase("WalkInPlace", 2, 2.05)]
+        [TestCase("WalkInPlace", 2, 1.5)]
+        [TestCase("WalkInPlace", 3, 1.5)]
+        [TestCase("WalkInPlace", 4, 1.5)]
         public void WhiteNoise_JitterGrounded_IsWithinTarget(string name, int seed, double most)
         {
             var motion = Motion(name, out float distance);
