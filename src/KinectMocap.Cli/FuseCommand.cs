@@ -106,7 +106,8 @@ namespace KinectMocap.Cli
             }
             else
             {
-                var estimate = new ClockEstimator().Estimate(a.Recording, RigidPose.Identity, b.Recording, pose);
+                // The routine calibrate ends on, so the clock matches the one it printed for this pose.
+                var estimate = ClockedCalibration.ClockForPose(a.Recording, b.Recording, pose);
                 clockB = estimate.Clock;
                 how = ClockOption.Describe(estimate);
                 if (estimate.Score < 0.3)

@@ -1,5 +1,5 @@
 // Calibration when the sensors' clocks are unknown: the clock offset (and drift) estimated from the motion
-// with ClockEstimator, exactly as fusion does, then the pose; then the clock again with that pose.
+// with ClockEstimator, then the pose; then the clock again with that pose (ClockForPose, which fuse uses too).
 using System;
 using System.Collections.Generic;
 
@@ -41,11 +41,9 @@ namespace KinectMocap
         /// <summary>With the clock unknown: calibrate at up to 4 candidate clocks of the unposed motion signature
         /// (<see cref="ClockEstimator"/>) and 2 of the swap-free rigid scan round its best (<see cref="RigidClockScan"/>),
         /// keep the success whose frames the fit brings closest (calibration.md, "Clocks unknown"); then up to three
-        /// rounds of <see cref="ClockEstimator.Estimate"/> with the calibrated pose (what <c>fuse --clock auto</c>
-        /// computes with that pose) and calibrating again, until the clock moves by under 0.1 ms; then the clock
-        /// within ±8 frames at which the take's 2 s blocks agree best (a steady turn's clock/rotation valley), kept
-        /// when it calibrates with blocks agreeing 30% better and a median pair distance no more than 1% worse, or
-        /// with blocks agreeing better and a median pair distance 3% smaller. Throws MocapFormatException
+        /// rounds of <see cref="ClockForPose(BodyRecording, BodyRecording, RigidPose, ClockEstimator, CalibrationSettings)"/>
+        /// with the calibrated pose and calibrating again, until the clock moves by under 0.1 ms. The clock returned
+        /// is always ClockForPose of the pose returned: what <c>fuse --clock auto</c> computes with the rig. Throws MocapFormatException
         /// when the recordings share too little motion to estimate the clock; a fit it cannot trust is a refused
         /// result (InconsistentFit), never a wrong one graded Good.</summary>
         public static ClockedCalibration Estimated(BodyRecording reference, BodyRecording other, ClockEstimator? estimator = null, CalibrationSettings? settings = null)
@@ -103,44 +101,64 @@ namespace KinectMocap
             }
             // The pose and the clock each sharpen the other: a clock a frame off pairs moving joints a frame
             // apart and skews the pose; a better pose lets positions pin the clock. Two or three rounds settle.
-            for (int round = 0; round < MaxRounds && Fitted(result); round++)
+            // Every round ends on ClockForPose of the pose it returns, so the clock printed is the one
+            // `fuse --clock auto` computes from the rig file's pose.
+            var calibratedAt = estimate.Clock;
+            for (int round = 0; Fitted(result); round++)
             {
-                var posed = estimator.Estimate(reference, RigidPose.Identity, other, result.Transform);
-                if (Same(posed.Clock, estimate.Clock, reference.DurationTicks))
-                {
-                    estimate = posed;
-                    break;
-                }
-                var again = SensorCalibrator.Calibrate(reference, other, posed.Clock, settings);
-                if (!Fitted(again))
-                    break;
-                estimate = posed;
+                var posed = ClockForPose(reference, other, result.Transform, estimator, settings, out var again);
+                if (round == MaxRounds || !Fitted(again) || Same(posed.Clock, calibratedAt, reference.DurationTicks))
+                    return new ClockedCalibration(result, posed.Clock, posed);
+                calibratedAt = posed.Clock;
                 result = again;
             }
-            // Also when the fit grades Good: a steady turn's valley can hold a clock 10 ms off with a pose graded Good
-            // (0.8°, 3.5 cm off for a sensor at 90°), now that the position refinement no longer drifts to the
-            // instant where interpolation happens to hide A's noise.
-            if (Fitted(result))
-            {
-                var valley = ValleyScan(reference, other, result, estimate.Clock, settings);
-                if (valley != null)
-                {
-                    var better = SensorCalibrator.Calibrate(reference, other, valley.Value, settings);
-                    // Kept only when the blocks agree clearly better at no cost in fit: on a motion whose torso barely
-                    // moves (a squat, a wave seen from behind) the blocks hardly depend on the clock, and their noise
-                    // alone would otherwise drag the clock hundreds of milliseconds off. Or when the blocks agree better
-                    // and the pairs lie clearly (3%) closer: the valley's far side, which the refinement's local refit
-                    // from the valley's pose does not reach.
-                    if (better.Success && better.PairMedian <= ValleyMedian * result.PairMedian &&
-                        (!result.Success || better.BlockDegrees < ValleyGain * result.BlockDegrees ||
-                         better.BlockDegrees < result.BlockDegrees && better.PairMedian < ValleyCloser * result.PairMedian))
-                    {
-                        result = better;
-                        estimate = new ClockEstimate(valley.Value, estimate.Score, estimate.OverlapSeconds, estimate.DriftWindows);
-                    }
-                }
-            }
             return new ClockedCalibration(result, estimate.Clock, estimate);
+        }
+
+        /// <summary>B's clock given B's pose in A's space: <see cref="ClockEstimator.Estimate"/> with that pose, then the
+        /// clock within ±8 frames at which the take's 2 s blocks agree best (a steady turn's clock/rotation valley,
+        /// which the posed estimate cannot leave), kept when it calibrates with blocks agreeing 30% better and a median
+        /// pair distance no more than 1% worse, or with blocks agreeing better and a median pair distance 3% smaller.
+        /// What <c>fuse --clock auto</c> computes with a rig's pose, and the clock <see cref="Estimated"/> returns with
+        /// the pose it returns. Throws MocapFormatException when the takes share too little motion.</summary>
+        public static ClockEstimate ClockForPose(BodyRecording reference, BodyRecording other, RigidPose pose, ClockEstimator? estimator = null,
+            CalibrationSettings? settings = null)
+        {
+            if (reference == null)
+                throw new ArgumentNullException(nameof(reference));
+            if (other == null)
+                throw new ArgumentNullException(nameof(other));
+            return ClockForPose(reference, other, pose, estimator ?? new ClockEstimator(), settings, out _);
+        }
+
+        /// <summary><see cref="ClockForPose(BodyRecording, BodyRecording, RigidPose, ClockEstimator, CalibrationSettings)"/>,
+        /// with the calibration at the clock it returns.</summary>
+        private static ClockEstimate ClockForPose(BodyRecording reference, BodyRecording other, RigidPose pose, ClockEstimator estimator,
+            CalibrationSettings? settings, out CalibrationResult calibrated)
+        {
+            var posed = estimator.Estimate(reference, RigidPose.Identity, other, pose);
+            calibrated = SensorCalibrator.Calibrate(reference, other, posed.Clock, settings);
+            // Also when the fit grades Good: a steady turn's valley can hold a clock 10 ms off with a pose graded Good
+            // (0.8°, 3.5 cm off for a sensor at 90°).
+            if (!Fitted(calibrated))
+                return posed;
+            var valley = ValleyScan(reference, other, calibrated, posed.Clock, settings);
+            if (valley == null)
+                return posed;
+            var better = SensorCalibrator.Calibrate(reference, other, valley.Value, settings);
+            // Kept only when the blocks agree clearly better at no cost in fit: on a motion whose torso barely
+            // moves (a squat, a wave seen from behind) the blocks hardly depend on the clock, and their noise
+            // alone would otherwise drag the clock hundreds of milliseconds off. Or when the blocks agree better
+            // and the pairs lie clearly (3%) closer: the valley's far side, which the refinement's local refit
+            // from the valley's pose does not reach.
+            if (better.Success && better.PairMedian <= ValleyMedian * calibrated.PairMedian &&
+                (!calibrated.Success || better.BlockDegrees < ValleyGain * calibrated.BlockDegrees ||
+                 better.BlockDegrees < calibrated.BlockDegrees && better.PairMedian < ValleyCloser * calibrated.PairMedian))
+            {
+                calibrated = better;
+                return new ClockEstimate(valley.Value, posed.Score, posed.OverlapSeconds, posed.DriftWindows);
+            }
+            return posed;
         }
 
         /// <summary>The clock within ±<see cref="ValleyFrames"/> frames (whole frames, then quarter frames within one
