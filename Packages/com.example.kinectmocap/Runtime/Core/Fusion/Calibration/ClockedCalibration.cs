@@ -101,17 +101,30 @@ namespace KinectMocap
             }
             // The pose and the clock each sharpen the other: a clock a frame off pairs moving joints a frame
             // apart and skews the pose; a better pose lets positions pin the clock. Two or three rounds settle.
-            // Every round ends on ClockForPose of the pose it returns, so the clock printed is the one
-            // `fuse --clock auto` computes from the rig file's pose.
+            // Each round pairs a pose with ClockForPose of that pose, the clock `fuse --clock auto` computes from the
+            // rig file; the round kept is the (successful) one whose clock lies closest to the clock its pose was fitted at (a
+            // settled round's lies within 0.1 ms). Through noisy side-on views of a turn the posed estimate can jump
+            // 90 ms for one pose, and the next round's pose would be fitted at that wrong clock.
             var calibratedAt = estimate.Clock;
-            for (int round = 0; Fitted(result); round++)
+            ClockedCalibration? kept = null;
+            double keptMiss = double.PositiveInfinity;
+            for (int round = 0; round <= MaxRounds && Fitted(result); round++)
             {
                 var posed = ClockForPose(reference, other, result.Transform, estimator, settings, out var again);
-                if (round == MaxRounds || !Fitted(again) || Same(posed.Clock, calibratedAt, reference.DurationTicks))
-                    return new ClockedCalibration(result, posed.Clock, posed);
+                double miss = Math.Abs(posed.Clock.OffsetTicks - calibratedAt.OffsetTicks);
+                // A success before a refusal (an inconsistent fit the rounds went on to correct).
+                if (kept == null || result.Success && !kept.Result.Success || result.Success == kept.Result.Success && miss < keptMiss)
+                {
+                    kept = new ClockedCalibration(result, posed.Clock, posed);
+                    keptMiss = miss;
+                }
+                if (!Fitted(again) || Same(posed.Clock, calibratedAt, reference.DurationTicks))
+                    break;
                 calibratedAt = posed.Clock;
                 result = again;
             }
+            if (kept != null)
+                return kept;
             return new ClockedCalibration(result, estimate.Clock, estimate);
         }
 
