@@ -49,7 +49,9 @@ namespace KinectMocap.Pipeline.Tests
             using var temp = new TempFolder();
             WriteTakes(temp, clip, out var a, out var b);
             string rig = temp.File("rig.json");
+            var calibrateStarted = DateTime.UtcNow;
             var calibrated = CliRun.Of("calibrate", a, b, "--out", rig);
+            double calibrateSeconds = (DateTime.UtcNow - calibrateStarted).TotalSeconds;
             Assert.That(calibrated.ExitCode, Is.EqualTo(0), calibrated.ToString());
             double calibrateMs = Ms(calibrated.Output, @"clock:     sensor 1 offset (-?[0-9.]+) ms");
 
@@ -59,7 +61,7 @@ namespace KinectMocap.Pipeline.Tests
             Assert.That(fused.ExitCode, Is.EqualTo(0), fused.ToString());
             Assert.That(fused.Output, Does.Contain("estimated from the motion (score"), "fuse still describes its estimate");
             double fuseMs = Ms(fused.Output, @"clock:   sensor 1 offset (-?[0-9.]+) ms");
-            TestContext.WriteLine($"{clip}: calibrate {calibrateMs} ms, fuse {fuseMs} ms (fuse took {seconds:0.0} s)");
+            TestContext.WriteLine($"{clip}: calibrate {calibrateMs} ms, fuse {fuseMs} ms (calibrate took {calibrateSeconds:0.0} s, fuse {seconds:0.0} s)");
             Assert.That(fuseMs, Is.EqualTo(calibrateMs).Within(0.1), "fuse --clock auto reproduces calibrate's clock");
             Assert.That(calibrateMs, Is.EqualTo(BAheadMs).Within(10), "B minus A, near the true 500 ms");
         }
