@@ -42,7 +42,8 @@ namespace KinectMocap
         /// (<see cref="ClockEstimator"/>) and 2 of the swap-free rigid scan round its best (<see cref="RigidClockScan"/>),
         /// keep the success whose frames the fit brings closest (calibration.md, "Clocks unknown"); then up to three
         /// rounds of <see cref="ClockForPose(BodyRecording, BodyRecording, RigidPose, ClockEstimator, CalibrationSettings)"/>
-        /// with the calibrated pose and calibrating again, until the clock moves by under 0.1 ms. The clock returned
+        /// with the calibrated pose and calibrating again, until the clock moves by under 0.1 ms, keeping the round whose
+        /// clock lies closest to the clock its pose was fitted at. The clock returned
         /// is always ClockForPose of the pose returned: what <c>fuse --clock auto</c> computes with the rig. Throws MocapFormatException
         /// when the recordings share too little motion to estimate the clock; a fit it cannot trust is a refused
         /// result (InconsistentFit), never a wrong one graded Good.</summary>
