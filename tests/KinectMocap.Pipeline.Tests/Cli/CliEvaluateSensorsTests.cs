@@ -50,7 +50,8 @@ namespace KinectMocap.Pipeline.Tests
         /// `--weights view` is 1.12-1.37x the ideal on the same runs (it weighs an equally noisy side view at 0.6 and a
         /// back view at 0.3). The squat needs its clock within a few milliseconds (the ideal has the true clocks): 10-16 ms
         /// off it was 1.04-1.11x the ideal; with the whole-frame position refinement it is 0.3-0.9 ms off and
-        /// 0.98-0.99x, at 90° as at 180°.</summary>
+        /// 0.98-0.99x, at 90° as at 180°. The walk and the wave at 180°, once refused by the clock estimate and by
+        /// calibration, are 0.97-0.99x the ideal and 0.64-0.70x the better sensor.</summary>
         [TestCase("turn", "-2.5,0,2.5,90")]
         [TestCase("turn", "0,0,5,180")]
         [TestCase("arm-circles", "-2.5,0,2.5,90")]
@@ -60,6 +61,9 @@ namespace KinectMocap.Pipeline.Tests
         [TestCase("hop", "0,0,5,180")]
         [TestCase("kick", "-2.5,0,2.5,90")]
         [TestCase("wave", "-2.5,0,2.5,90")]
+        [TestCase("wave", "0,0,5,180")]
+        [TestCase("walk", "-2.5,0,2.5,90")]
+        [TestCase("walk", "0,0,5,180")]
         public void DefaultWeights_EqualNoise_WithinTenPercentOfTheIdeal_AndAtMost80PercentOfTheBetterSensor(string clip, string pose)
         {
             using var dir = new TempFolder();
