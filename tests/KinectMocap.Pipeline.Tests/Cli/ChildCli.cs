@@ -70,7 +70,8 @@ namespace KinectMocap.Pipeline.Tests
             return 0;
         }
 
-        private static string DotnetHost()
+        /// <summary>The dotnet host running these tests (DOTNET_HOST_PATH), else "dotnet" on the PATH.</summary>
+        internal static string DotnetHost()
         {
             var host = Environment.GetEnvironmentVariable("DOTNET_HOST_PATH");
             return !string.IsNullOrEmpty(host) && File.Exists(host) ? host : "dotnet";
@@ -78,19 +79,23 @@ namespace KinectMocap.Pipeline.Tests
 
         /// <summary>kinectmocap.dll in .artifacts/bin, preferring the configuration these tests were built in
         /// (the test project's ProjectReference builds it first), so it runs with its own runtimeconfig.</summary>
-        private static string LocateCli()
+        private static string LocateCli() => LocateBuilt("KinectMocap.Cli", "kinectmocap.dll", "src/KinectMocap.Cli");
+
+        /// <summary><paramref name="dll"/> of <paramref name="project"/> in .artifacts/bin, preferring the
+        /// configuration these tests were built in; fails the test saying what to build when it is not there.</summary>
+        internal static string LocateBuilt(string project, string dll, string projectPath)
         {
             var dir = new DirectoryInfo(AppContext.BaseDirectory);
             while (dir != null && !File.Exists(Path.Combine(dir.FullName, "KinectMocap.sln")))
                 dir = dir.Parent;
             Assert.That(dir, Is.Not.Null, "the repository root (KinectMocap.sln) is not above " + AppContext.BaseDirectory);
-            string bin = Path.Combine(dir!.FullName, ".artifacts", "bin", "KinectMocap.Cli");
+            string bin = Path.Combine(dir!.FullName, ".artifacts", "bin", project);
             string configuration = new DirectoryInfo(AppContext.BaseDirectory.TrimEnd(Path.DirectorySeparatorChar)).Name;
-            string preferred = Path.Combine(bin, configuration, "kinectmocap.dll");
+            string preferred = Path.Combine(bin, configuration, dll);
             if (File.Exists(preferred))
                 return preferred;
-            var found = Directory.Exists(bin) ? Directory.GetFiles(bin, "kinectmocap.dll", SearchOption.AllDirectories) : new string[0];
-            Assert.That(found, Is.Not.Empty, "build src/KinectMocap.Cli first; not found under " + bin);
+            var found = Directory.Exists(bin) ? Directory.GetFiles(bin, dll, SearchOption.AllDirectories) : new string[0];
+            Assert.That(found, Is.Not.Empty, $"build {projectPath} first; not found under " + bin);
             return found[0];
         }
     }

@@ -16,7 +16,7 @@ namespace KinectMocap.Pipeline.Tests.Takes
         [Test, Timeout(180_000)]
         public void KilledWriter_LeavesAReadablePrefix()
         {
-            string child = LocateChild();
+            string child = ChildCli.LocateBuilt("KinectMocap.TakeCrashChild", "KinectMocap.TakeCrashChild.dll", "tests/KinectMocap.TakeCrashChild");
             string dir = Path.Combine(Path.GetTempPath(), "kinectmocap-crash-" + Guid.NewGuid().ToString("N"));
             Directory.CreateDirectory(dir);
             var random = new Random(4242);
@@ -30,7 +30,7 @@ namespace KinectMocap.Pipeline.Tests.Takes
                 {
                     string path = Path.Combine(dir, run + ".take");
                     bool quantize = run % 2 == 0;
-                    var start = new ProcessStartInfo(DotnetHost())
+                    var start = new ProcessStartInfo(ChildCli.DotnetHost())
                     {
                         RedirectStandardOutput = true,
                         UseShellExecute = false,
@@ -108,30 +108,6 @@ namespace KinectMocap.Pipeline.Tests.Takes
                 }
             }
             return null;
-        }
-
-        private static string DotnetHost()
-        {
-            var host = Environment.GetEnvironmentVariable("DOTNET_HOST_PATH");
-            return !string.IsNullOrEmpty(host) && File.Exists(host) ? host : "dotnet";
-        }
-
-        /// <summary>The child's dll in .artifacts/bin, preferring the configuration these tests were built in
-        /// (the test project's ProjectReference builds it first).</summary>
-        private static string LocateChild()
-        {
-            var dir = new DirectoryInfo(AppContext.BaseDirectory);
-            while (dir != null && !File.Exists(Path.Combine(dir.FullName, "KinectMocap.sln")))
-                dir = dir.Parent;
-            Assert.That(dir, Is.Not.Null, "the repository root (KinectMocap.sln) is not above " + AppContext.BaseDirectory);
-            string bin = Path.Combine(dir!.FullName, ".artifacts", "bin", "KinectMocap.TakeCrashChild");
-            string configuration = new DirectoryInfo(AppContext.BaseDirectory.TrimEnd(Path.DirectorySeparatorChar)).Name;
-            string preferred = Path.Combine(bin, configuration, "KinectMocap.TakeCrashChild.dll");
-            if (File.Exists(preferred))
-                return preferred;
-            var found = Directory.Exists(bin) ? Directory.GetFiles(bin, "KinectMocap.TakeCrashChild.dll", SearchOption.AllDirectories) : new string[0];
-            Assert.That(found, Is.Not.Empty, "build tests/KinectMocap.TakeCrashChild first; not found under " + bin);
-            return found[0];
         }
     }
 }
